@@ -1,0 +1,11 @@
+# Every apps/<name>.cpp builds <build>/bin/pcl_symmetry_<name>: a thin shell over the library.
+add_library(pcl_symmetry_app_common STATIC common/app_main.cpp)
+target_include_directories(pcl_symmetry_app_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(pcl_symmetry_app_common PUBLIC pcl_symmetry::pcl_symmetry CLI11::CLI11)
+pcl_symmetry_set_warnings(pcl_symmetry_app_common)
+
+file(GLOB _app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+foreach(_source ${_app_sources})
+  get_filename_component(_name ${_source} NAME_WE)
+  pcl_symmetry_add_app(${_name} ${_source})
+endforeach()

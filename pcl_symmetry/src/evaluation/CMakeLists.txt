@@ -1,0 +1,1 @@
+# Scorer (helper-owned)

@@ -1,0 +1,8 @@
+# Tests that need ../shared/data look for it here and skip (GTEST_SKIP) when it is absent.
+set(PCL_SYMMETRY_SHARED_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH
+  "Folder of the shared real scans and meshes used by data-driven tests")
+
+add_subdirectory(common)
+add_subdirectory(io)
+add_subdirectory(generation)
+add_subdirectory(evaluation)

@@ -1,0 +1,1 @@
+pcl_symmetry_add_test(test_symmetry_set test_symmetry_set.cpp)

@@ -1,0 +1,1 @@
+# Scorer tests (helper-owned)

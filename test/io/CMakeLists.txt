@@ -1,0 +1,4 @@
+pcl_symmetry_add_test(test_symmetry_json test_symmetry_json.cpp)
+pcl_symmetry_add_test(test_atomic_file test_atomic_file.cpp)
+pcl_symmetry_add_test(test_detection_output test_detection_output.cpp)
+add_subdirectory(readers)
