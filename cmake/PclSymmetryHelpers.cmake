@@ -21,6 +21,7 @@ function(pcl_symmetry_add_test name)
   cmake_parse_arguments(T "" "" "ARGS;LABELS" ${ARGN})
   add_executable(${name} ${T_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE pcl_symmetry::pcl_symmetry GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/test)
   target_compile_definitions(${name} PRIVATE
     PCL_SYMMETRY_SHARED_DATA_DIR="${PCL_SYMMETRY_SHARED_DATA_DIR}"
     PCL_SYMMETRY_BINARY_DIR="${CMAKE_BINARY_DIR}")

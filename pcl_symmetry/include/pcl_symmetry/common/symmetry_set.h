@@ -148,11 +148,15 @@ public:
   toLocalFrame (const Eigen::Matrix4d& file_transform) const;
 };
 
+/** Tolerance on the entries of R^T R / s^2 - I (and of the last row) below which a matrix
+  * counts as a similarity transform; loose enough for matrices written with 6 digits. */
+constexpr double kTransformTolerance = 1e-5;
+
 /** \brief The linear part of \a transform is a similarity: R^T R = s^2 I, s > 0, within \a tol
-  * (relative), and the last row is (0 0 0 1).
+  * per entry (after dividing by s^2), and the last row is (0 0 0 1) within \a tol.
   * \param[out] why when not, a short reason ("last row is not 0 0 0 1"). */
 PCL_SYMMETRY_EXPORT bool
-isSimilarityTransform (const Eigen::Matrix4d& transform, double tol = 1e-6,
+isSimilarityTransform (const Eigen::Matrix4d& transform, double tol = kTransformTolerance,
                        std::string* why = nullptr);
 
 } // namespace pcl_symmetry

@@ -24,7 +24,8 @@ namespace pcl_symmetry {
   * \param[in] points the input cloud in the local frame (symmetry.offset takes it back to file
   *            coordinates); any PCL point type with x y z.
   * \param[in] symmetry the result; its point_indices give the labels.
-  * \throws OutputError (directory, writing) or std::out_of_range (indices beyond the cloud). */
+  * \throws OutputError (directory, writing) or std::invalid_argument (an invalid symmetry set,
+  *         e.g. indices beyond the cloud; the message names the field). */
 PCL_SYMMETRY_EXPORT void
 writeDetectionOutput (const std::string& dir, const pcl::PointCloud<pcl::PointXYZ>& points,
                       const SymmetrySet& symmetry);
