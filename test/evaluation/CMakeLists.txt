@@ -1,1 +1,4 @@
-# Scorer tests (helper-owned)
+# Scorer tests.
+pcl_symmetry_add_test(test_evaluate_symmetry test_evaluate_symmetry.cpp)
+# The test parses toJson () output.
+target_link_libraries(test_evaluate_symmetry PRIVATE nlohmann_json::nlohmann_json)

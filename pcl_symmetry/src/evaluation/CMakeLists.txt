@@ -1,1 +1,3 @@
-# Scorer (helper-owned)
+# Scorer: a result against ground truth (docs/evaluation.md).
+target_sources(pcl_symmetry PRIVATE
+  evaluate_symmetry.cpp)
