@@ -1,0 +1,5 @@
+cmake_minimum_required(VERSION 3.16)
+project(pcl_symmetry_downstream LANGUAGES C CXX)
+find_package(pcl_symmetry 0.1 REQUIRED)
+add_executable(downstream main.cpp)
+target_link_libraries(downstream PRIVATE pcl_symmetry::pcl_symmetry)
