@@ -31,6 +31,7 @@ pcl_symmetry_set_warnings(pcl_symmetry)
 
 add_subdirectory(src/common)
 add_subdirectory(src/io)
+add_subdirectory(src/features)
 add_subdirectory(src/generation)
 add_subdirectory(src/evaluation)
 

@@ -4,6 +4,7 @@ set(PCL_SYMMETRY_SHARED_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH
 
 add_subdirectory(common)
 add_subdirectory(io)
+add_subdirectory(features)
 add_subdirectory(generation)
 add_subdirectory(evaluation)
 add_subdirectory(package)

@@ -1,0 +1,2 @@
+target_sources(pcl_symmetry PRIVATE
+  slippage_analysis.cpp)

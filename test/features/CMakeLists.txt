@@ -1,0 +1,1 @@
+pcl_symmetry_add_test(test_slippage_analysis test_slippage_analysis.cpp)
