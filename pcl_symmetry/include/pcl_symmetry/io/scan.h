@@ -47,7 +47,8 @@ struct PCL_SYMMETRY_EXPORT Scan
   const std::vector<double>*
   findScalarField (const std::string& name) const;
 
-  /** \return point \a i in file coordinates, in double precision. */
+  /** \return point \a i in file coordinates (local + offset), in double precision.
+    * \throws std::out_of_range when \a i >= cloud->size (). */
   Eigen::Vector3d
   filePoint (std::size_t i) const;
 };
