@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -34,6 +35,45 @@ matrixToJson (const Eigen::Matrix4d& matrix)
     rows.push_back (std::move (row));
   }
   return rows;
+}
+
+/** Pretty-prints like dump (2), but keeps a list of scalars on one line, so that a 4x4
+  * transform reads as four rows. Numbers are formatted by nlohmann (round-trip exact). */
+void
+writeCompact (const Json& value, int indent, std::string& out)
+{
+  const auto scalar_list = [] (const Json& list) {
+    return std::all_of (list.begin (), list.end (),
+                        [] (const Json& item) { return !item.is_structured (); });
+  };
+  const std::string pad (static_cast<std::size_t> (indent) + 2, ' ');
+  if (value.is_object () && !value.empty ()) {
+    out += "{\n";
+    std::size_t i = 0;
+    for (const auto& [key, item] : value.items ()) {
+      out += pad + Json (key).dump () + ": ";
+      writeCompact (item, indent + 2, out);
+      out += (++i < value.size () ? ",\n" : "\n");
+    }
+    out += std::string (static_cast<std::size_t> (indent), ' ') + "}";
+  }
+  else if (value.is_array () && !value.empty () && !scalar_list (value)) {
+    out += "[\n";
+    for (std::size_t i = 0; i < value.size (); ++i) {
+      out += pad;
+      writeCompact (value[i], indent + 2, out);
+      out += (i + 1 < value.size () ? ",\n" : "\n");
+    }
+    out += std::string (static_cast<std::size_t> (indent), ' ') + "]";
+  }
+  else if (value.is_array ()) {
+    out += "[";
+    for (std::size_t i = 0; i < value.size (); ++i)
+      out += (i ? ", " : "") + value[i].dump ();
+    out += "]";
+  }
+  else
+    out += value.dump ();
 }
 
 Json
@@ -288,7 +328,9 @@ symmetryToJson (const SymmetrySet& symmetry, bool with_point_indices)
   for (const auto& [stage, ms] : symmetry.timings_ms)
     timings[stage] = ms;
   root["timings_ms"] = std::move (timings);
-  return root.dump (2) + "\n";
+  std::string text;
+  writeCompact (root, 0, text);
+  return text + "\n";
 }
 
 SymmetrySet
