@@ -3,5 +3,6 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build_dir=${BUILD_DIR:-build}
-cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release "$@"
+cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release \
+  -DPCL_SYMMETRY_BUILD_APPS=ON -DPCL_SYMMETRY_BUILD_TESTS=ON -DPCL_SYMMETRY_BUILD_EXAMPLES=ON "$@"
 cmake --build "$build_dir" -j "${JOBS:-2}"
