@@ -1,2 +1,3 @@
 target_sources(pcl_symmetry PRIVATE
+  point_types.cpp
   symmetry_set.cpp)

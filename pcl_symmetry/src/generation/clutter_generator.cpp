@@ -1,4 +1,5 @@
 #include <pcl_symmetry/common/errors.h>
+#include "parameter_checks.h"
 #include <pcl_symmetry/generation/clutter_generator.h>
 #include <pcl_symmetry/generation/glyph_plane.h>
 #include <pcl_symmetry/generation/height_field_glyph.h>
@@ -15,22 +16,10 @@ namespace {
 constexpr std::uint32_t kStreamPlacement = 1;
 constexpr std::uint32_t kStreamShapes = 2;
 constexpr std::uint32_t kStreamSampling = 3;
-constexpr double kPi = 3.14159265358979323846;
 
-[[noreturn]] void
-fail (const std::string& name, const std::string& why)
-{
-  throw ParameterError ("ClutterParameters::" + name + ": " + why);
-}
-
-template <typename T>
-std::string
-text (T value)
-{
-  std::ostringstream out;
-  out << value;
-  return out.str ();
-}
+using generation_detail::kPi;
+using generation_detail::text;
+const generation_detail::ParameterFailure fail ("ClutterParameters");
 
 } // namespace
 

@@ -1,4 +1,5 @@
 #include <pcl_symmetry/common/errors.h>
+#include "parameter_checks.h"
 #include <pcl_symmetry/generation/facade_generator.h>
 #include <pcl_symmetry/generation/random_stream.h>
 #include <pcl_symmetry/generation/ray_caster.h>
@@ -29,22 +30,10 @@ constexpr double kDoorHeight = 2.6;
 constexpr double kDoorDepth = 0.25;
 constexpr double kMaxRange = 500.0;
 constexpr std::size_t kPilotRays = 65536;
-constexpr double kPi = 3.14159265358979323846;
 
-[[noreturn]] void
-fail (const std::string& name, const std::string& why)
-{
-  throw ParameterError ("FacadeParameters::" + name + ": " + why);
-}
-
-template <typename T>
-std::string
-text (T value)
-{
-  std::ostringstream out;
-  out << value;
-  return out.str ();
-}
+using generation_detail::kPi;
+using generation_detail::text;
+const generation_detail::ParameterFailure fail ("FacadeParameters");
 
 /** Where an element's local frame sits: world = origin + (mirrored ? (-x, y, z) : (x, y, z)).
   * Local frame of a window or door: x across the opening (0 at its centre), y into the wall

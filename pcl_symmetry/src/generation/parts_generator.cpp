@@ -1,4 +1,5 @@
 #include <pcl_symmetry/common/errors.h>
+#include "parameter_checks.h"
 #include <pcl_symmetry/generation/parts_generator.h>
 #include <pcl_symmetry/generation/random_stream.h>
 
@@ -16,20 +17,8 @@ constexpr std::uint32_t kStreamPlacement = 1;
 constexpr std::uint32_t kStreamShapes = 2;
 constexpr std::uint32_t kStreamSampling = 3;
 
-[[noreturn]] void
-fail (const std::string& name, const std::string& why)
-{
-  throw ParameterError ("PartsParameters::" + name + ": " + why);
-}
-
-template <typename T>
-std::string
-text (T value)
-{
-  std::ostringstream out;
-  out << value;
-  return out.str ();
-}
+using generation_detail::text;
+const generation_detail::ParameterFailure fail ("PartsParameters");
 
 using Vec = Eigen::Vector3d;
 
