@@ -2,6 +2,7 @@
 find_package(PCL 1.13 REQUIRED COMPONENTS common io kdtree search features keypoints filters)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
+find_package(nanoflann 1.4 REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(CLI11 2.1 CONFIG)
 find_package(GTest)

@@ -27,7 +27,7 @@ target_include_directories(pcl_symmetry SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
 target_link_libraries(pcl_symmetry
   PUBLIC pcl_common pcl_io pcl_kdtree pcl_search pcl_features pcl_keypoints pcl_filters
     FLANN::FLANN Eigen3::Eigen OpenMP::OpenMP_CXX
-  PRIVATE nlohmann_json::nlohmann_json)
+  PRIVATE nlohmann_json::nlohmann_json nanoflann::nanoflann)
 pcl_symmetry_set_warnings(pcl_symmetry)
 
 add_subdirectory(src/common)

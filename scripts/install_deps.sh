@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config
   libpcl-dev libflann-dev libeigen3-dev libboost-graph-dev libvtk9-dev
-  nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
+  nlohmann-json3-dev libnanoflann-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth
 )
 

@@ -1,1 +1,4 @@
 pcl_symmetry_add_test(test_slippage_analysis test_slippage_analysis.cpp)
+pcl_symmetry_add_test(test_slippage_feature test_slippage_feature.cpp)
+pcl_symmetry_add_test(test_slippage_keypoint test_slippage_keypoint.cpp)
+pcl_symmetry_add_test(test_ring_curvature_histogram test_ring_curvature_histogram.cpp)

@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <limits>
 
 namespace pcl_symmetry {
@@ -63,6 +64,18 @@ analyseSlippage (const Matrix6d& c, double slippable_ratio)
     if (analysis.eigenvalues[i] < slippable_ratio * lambda_max)
       ++analysis.num_slippable;
   return analysis;
+}
+
+double
+slippageUniqueness (const Matrix6d& c)
+{
+  const Eigen::SelfAdjointEigenSolver<Matrix6d> solver (c, Eigen::EigenvaluesOnly);
+  if (solver.info () != Eigen::Success)
+    return std::numeric_limits<double>::quiet_NaN ();
+  const double lambda_max = solver.eigenvalues ()[5];
+  if (!(lambda_max > 0.0))
+    return std::numeric_limits<double>::quiet_NaN ();
+  return std::max (solver.eigenvalues ()[0], 0.0) / lambda_max;
 }
 
 } // namespace pcl_symmetry

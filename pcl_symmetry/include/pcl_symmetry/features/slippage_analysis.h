@@ -65,4 +65,10 @@ struct PCL_SYMMETRY_EXPORT SlippageAnalysis
 PCL_SYMMETRY_EXPORT SlippageAnalysis
 analyseSlippage (const Matrix6d& c, double slippable_ratio = 0.01);
 
+/** \brief Only the uniqueness lambda_min / lambda_max of the slippage matrix \a c (6x6,
+  * symmetric), as analyseSlippage () gives it, without the eigenvectors (about 3x faster: the
+  * multi-scale keypoint detector evaluates it at every sample). NaN for a zero matrix. */
+PCL_SYMMETRY_EXPORT double
+slippageUniqueness (const Matrix6d& c);
+
 } // namespace pcl_symmetry
