@@ -1,0 +1,28 @@
+# Benchmarks of the feature stage (issue #3): timings with Google Benchmark (bench_features) and
+# a quality app (bench_feature_quality: repeatability, descriptor precision, peak memory).
+# Built only when Google Benchmark is installed (Debian: libbenchmark-dev); see bench/README.md.
+find_package(benchmark QUIET)
+if(NOT benchmark_FOUND)
+  message(STATUS "pcl_symmetry: Google Benchmark not found, bench/ is skipped")
+  return()
+endif()
+
+set(PCL_SYMMETRY_BENCH_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
+  "Default --data directory of bench_feature_quality (the real scans)")
+
+# The helpers both binaries share: clouds, perturbation, normals, PCL baselines, metrics, memory.
+add_library(pcl_symmetry_bench_common STATIC bench_common.cpp)
+target_include_directories(pcl_symmetry_bench_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(pcl_symmetry_bench_common PUBLIC
+  pcl_symmetry::pcl_symmetry pcl_features pcl_keypoints pcl_filters pcl_search pcl_kdtree)
+target_compile_definitions(pcl_symmetry_bench_common PUBLIC
+  PCL_SYMMETRY_BENCH_DATA_DIR="${PCL_SYMMETRY_BENCH_DATA_DIR}")
+pcl_symmetry_set_warnings(pcl_symmetry_bench_common)
+
+add_executable(bench_features bench_features.cpp)
+target_link_libraries(bench_features PRIVATE pcl_symmetry_bench_common benchmark::benchmark)
+pcl_symmetry_set_warnings(bench_features)
+
+add_executable(bench_feature_quality bench_feature_quality.cpp)
+target_link_libraries(bench_feature_quality PRIVATE pcl_symmetry_bench_common)
+pcl_symmetry_set_warnings(bench_feature_quality)
