@@ -10,6 +10,7 @@
 #include "common/app_main.h"
 
 #include <pcl_symmetry/generation/generate_scene.h>
+#include <pcl_symmetry/io/atomic_file.h>
 
 #include <cstdint>
 #include <iostream>
@@ -52,6 +53,8 @@ main (int argc, char** argv)
     if (noise_option->count () > 0)
       options.noise = noise;
 
+    // Fail on an unusable output directory before the work, not after it.
+    pcl_symmetry::prepareOutputDirectory (output);
     std::cout << "Generating a " << kind << " scene (seed " << seed << ", " << points
               << " points wanted)" << std::endl;
     pcl_symmetry::apps::StageTimer timer;
