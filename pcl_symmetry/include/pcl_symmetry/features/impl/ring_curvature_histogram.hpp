@@ -177,7 +177,22 @@ RingCurvatureHistogram<PointInT, PointNT, PointOutT>::computeFeature (PointCloud
 
       if (valid) {
         const Eigen::Vector3f p_k = query.getVector3fMap ();
-        const Eigen::Vector3f n_k = (*normals_)[neighbours[nearest]].getNormalVector3fMap ();
+        // n_k: the mean normal of the inner neighbourhood, each normal flipped to agree with
+        // the nearest one (see kRingCurvatureNormalRadius).
+        const Eigen::Vector3f n_nearest =
+            (*normals_)[neighbours[nearest]].getNormalVector3fMap ();
+        Eigen::Vector3f normal_sum = Eigen::Vector3f::Zero ();
+        const float normal_radius_squared =
+            kRingCurvatureNormalRadius * kRingCurvatureNormalRadius * eps * eps;
+        for (std::size_t j = 0; j < neighbours.size (); ++j) {
+          const PointNT& normal = (*normals_)[neighbours[j]];
+          if (squared_distances[j] > normal_radius_squared || !pcl::isNormalFinite (normal))
+            continue;
+          const Eigen::Vector3f n = normal.getNormalVector3fMap ();
+          normal_sum += n.dot (n_nearest) < 0.0f ? Eigen::Vector3f (-n) : n;
+        }
+        const Eigen::Vector3f n_k =
+            normal_sum.norm () > 1e-6f ? Eigen::Vector3f (normal_sum.normalized ()) : n_nearest;
         const float inverse_squared_eps = 1.0f / (eps * eps);
         accumulator.reset ();
         for (std::size_t j = 0; j < neighbours.size (); ++j) {
