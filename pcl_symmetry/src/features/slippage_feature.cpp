@@ -1,12 +1,6 @@
 #include <pcl_symmetry/features/impl/slippage_feature.hpp>
 
-// Explicit instantiations: PointXYZ, PointXYZRGB, PointNormal, PointXYZRGBNormal x Normal,
-// PointNormal, with SlippageSignature output.
-PCL_SYMMETRY_INSTANTIATE_SlippageFeature (pcl::PointXYZ, pcl::Normal, pcl_symmetry::SlippageSignature)
-PCL_SYMMETRY_INSTANTIATE_SlippageFeature (pcl::PointXYZ, pcl::PointNormal, pcl_symmetry::SlippageSignature)
-PCL_SYMMETRY_INSTANTIATE_SlippageFeature (pcl::PointXYZRGB, pcl::Normal, pcl_symmetry::SlippageSignature)
-PCL_SYMMETRY_INSTANTIATE_SlippageFeature (pcl::PointXYZRGB, pcl::PointNormal, pcl_symmetry::SlippageSignature)
-PCL_SYMMETRY_INSTANTIATE_SlippageFeature (pcl::PointNormal, pcl::Normal, pcl_symmetry::SlippageSignature)
-PCL_SYMMETRY_INSTANTIATE_SlippageFeature (pcl::PointNormal, pcl::PointNormal, pcl_symmetry::SlippageSignature)
-PCL_SYMMETRY_INSTANTIATE_SlippageFeature (pcl::PointXYZRGBNormal, pcl::Normal, pcl_symmetry::SlippageSignature)
-PCL_SYMMETRY_INSTANTIATE_SlippageFeature (pcl::PointXYZRGBNormal, pcl::PointNormal, pcl_symmetry::SlippageSignature)
+#include "instantiation_types.h"
+
+PCL_SYMMETRY_FOR_EACH_POINT_AND_NORMAL_TYPE (PCL_SYMMETRY_INSTANTIATE_SlippageFeature,
+                                             pcl_symmetry::SlippageSignature)

@@ -1,12 +1,6 @@
 #include <pcl_symmetry/features/impl/slippage_keypoint.hpp>
 
-// Explicit instantiations: PointXYZ, PointXYZRGB, PointNormal, PointXYZRGBNormal x Normal,
-// PointNormal, with PointKeypoint output.
-PCL_SYMMETRY_INSTANTIATE_SlippageKeypoint (pcl::PointXYZ, pcl::Normal, pcl_symmetry::PointKeypoint)
-PCL_SYMMETRY_INSTANTIATE_SlippageKeypoint (pcl::PointXYZ, pcl::PointNormal, pcl_symmetry::PointKeypoint)
-PCL_SYMMETRY_INSTANTIATE_SlippageKeypoint (pcl::PointXYZRGB, pcl::Normal, pcl_symmetry::PointKeypoint)
-PCL_SYMMETRY_INSTANTIATE_SlippageKeypoint (pcl::PointXYZRGB, pcl::PointNormal, pcl_symmetry::PointKeypoint)
-PCL_SYMMETRY_INSTANTIATE_SlippageKeypoint (pcl::PointNormal, pcl::Normal, pcl_symmetry::PointKeypoint)
-PCL_SYMMETRY_INSTANTIATE_SlippageKeypoint (pcl::PointNormal, pcl::PointNormal, pcl_symmetry::PointKeypoint)
-PCL_SYMMETRY_INSTANTIATE_SlippageKeypoint (pcl::PointXYZRGBNormal, pcl::Normal, pcl_symmetry::PointKeypoint)
-PCL_SYMMETRY_INSTANTIATE_SlippageKeypoint (pcl::PointXYZRGBNormal, pcl::PointNormal, pcl_symmetry::PointKeypoint)
+#include "instantiation_types.h"
+
+PCL_SYMMETRY_FOR_EACH_POINT_AND_NORMAL_TYPE (PCL_SYMMETRY_INSTANTIATE_SlippageKeypoint,
+                                             pcl_symmetry::PointKeypoint)

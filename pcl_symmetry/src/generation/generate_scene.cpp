@@ -19,41 +19,36 @@ sceneKinds ()
   return {"facade", "relief", "parts", "none"};
 }
 
+namespace {
+
+/** Copy the shared options into a kind's parameter struct (its noise member is \a noise)
+  * and run its generator. */
+template <typename Parameters>
+GeneratedScene
+run (const GenerateOptions& options, double Parameters::*noise,
+     GeneratedScene (*generate) (const Parameters&))
+{
+  Parameters parameters;
+  parameters.seed = options.seed;
+  parameters.num_points = options.num_points;
+  if (options.noise)
+    parameters.*noise = *options.noise;
+  return generate (parameters);
+}
+
+} // namespace
+
 GeneratedScene
 generateScene (const std::string& kind, const GenerateOptions& options)
 {
-  if (kind == "facade") {
-    FacadeParameters parameters;
-    parameters.seed = options.seed;
-    parameters.num_points = options.num_points;
-    if (options.noise)
-      parameters.range_noise = *options.noise;
-    return generateFacade (parameters);
-  }
-  if (kind == "relief") {
-    ReliefParameters parameters;
-    parameters.seed = options.seed;
-    parameters.num_points = options.num_points;
-    if (options.noise)
-      parameters.noise = *options.noise;
-    return generateRelief (parameters);
-  }
-  if (kind == "parts") {
-    PartsParameters parameters;
-    parameters.seed = options.seed;
-    parameters.num_points = options.num_points;
-    if (options.noise)
-      parameters.noise = *options.noise;
-    return generateParts (parameters);
-  }
-  if (kind == "none") {
-    ClutterParameters parameters;
-    parameters.seed = options.seed;
-    parameters.num_points = options.num_points;
-    if (options.noise)
-      parameters.noise = *options.noise;
-    return generateClutter (parameters);
-  }
+  if (kind == "facade")
+    return run (options, &FacadeParameters::range_noise, &generateFacade);
+  if (kind == "relief")
+    return run (options, &ReliefParameters::noise, &generateRelief);
+  if (kind == "parts")
+    return run (options, &PartsParameters::noise, &generateParts);
+  if (kind == "none")
+    return run (options, &ClutterParameters::noise, &generateClutter);
   std::string valid;
   for (const std::string& name : sceneKinds ())
     valid += (valid.empty () ? "" : ", ") + name;

@@ -26,8 +26,8 @@ namespace pcl_symmetry {
   *    than kRingCurvatureInnerRadius * eps(k);
   *  - every p_j in N(k) contributes the dimensionless radial normal curvature
   *    c_j = eps(k) * (n_j - n_k) . (p_j - p_k) / |p_j - p_k|^2 (radialNormalCurvature()),
-  *    where n_k is the normal of the surface point nearest to k (k's own normal when k is a
-  *    surface point). c is eps / R on a sphere of radius R, 0 on a plane, between 0 and
+  *    where n_k is the mean normal of the surface points within
+  *    kRingCurvatureNormalRadius * eps(k) of k (flipped to agree with the nearest one). c is eps / R on a sphere of radius R, 0 on a plane, between 0 and
   *    eps / R on a cylinder, large at edges and corners; positive where the surface bends
   *    away from its normal (convex, for outward normals);
   *  - equal-area rings by 3-D distance, ring r: eps sqrt(r / R) <= |p_j - p_k| <
