@@ -26,3 +26,10 @@ pcl_symmetry_set_warnings(bench_features)
 add_executable(bench_feature_quality bench_feature_quality.cpp)
 target_link_libraries(bench_feature_quality PRIVATE pcl_symmetry_bench_common)
 pcl_symmetry_set_warnings(bench_feature_quality)
+
+# Issue #4: feature graph construction and RANSAC subgraph matching on 10k / 100k keypoints.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_matching.cpp)
+  add_executable(bench_matching bench_matching.cpp)
+  target_link_libraries(bench_matching PRIVATE pcl_symmetry_bench_common)
+  pcl_symmetry_set_warnings(bench_matching)
+endif()

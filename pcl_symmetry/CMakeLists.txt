@@ -26,13 +26,15 @@ target_include_directories(pcl_symmetry PUBLIC
 target_include_directories(pcl_symmetry SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
 target_link_libraries(pcl_symmetry
   PUBLIC pcl_common pcl_io pcl_kdtree pcl_search pcl_features pcl_keypoints pcl_filters
-    FLANN::FLANN Eigen3::Eigen OpenMP::OpenMP_CXX
+    pcl_registration FLANN::FLANN Eigen3::Eigen Boost::headers OpenMP::OpenMP_CXX
   PRIVATE nlohmann_json::nlohmann_json nanoflann::nanoflann)
 pcl_symmetry_set_warnings(pcl_symmetry)
 
 add_subdirectory(src/common)
 add_subdirectory(src/io)
 add_subdirectory(src/features)
+add_subdirectory(src/graph)
+add_subdirectory(src/matching)
 add_subdirectory(src/generation)
 add_subdirectory(src/evaluation)
 

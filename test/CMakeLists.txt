@@ -5,6 +5,8 @@ set(PCL_SYMMETRY_SHARED_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH
 add_subdirectory(common)
 add_subdirectory(io)
 add_subdirectory(features)
+add_subdirectory(graph)
+add_subdirectory(matching)
 add_subdirectory(generation)
 add_subdirectory(evaluation)
 add_subdirectory(package)

@@ -145,9 +145,11 @@ SymmetrySet::validate (std::size_t num_points) const
                  " belongs to two instances";
       }
       for (const int index : instance.feature_indices) {
+        if (index == -1)
+          continue; // this urshape feature has no counterpart in this instance
         if (index < 0)
           return instanceField (s, i, "feature_indices") + ": " + std::to_string (index) +
-                 " is negative";
+                 " is negative (only -1, \"no counterpart\", is allowed)";
         if (!used_features.insert (index).second)
           return instanceField (s, i, "feature_indices") + ": feature " +
                  std::to_string (index) + " belongs to two instances";

@@ -212,13 +212,13 @@ public:
   }
 
   std::vector<int>
-  indexList (const Json& value, const std::string& path) const
+  indexList (const Json& value, const std::string& path, std::int64_t lowest = 0) const
   {
     array (value, path);
     std::vector<int> result;
     result.reserve (value.size ());
     for (std::size_t i = 0; i < value.size (); ++i)
-      result.push_back (static_cast<int> (integer (value[i], index (path, i), 0)));
+      result.push_back (static_cast<int> (integer (value[i], index (path, i), lowest)));
     return result;
   }
 
@@ -280,7 +280,7 @@ readInstance (const Reader& reader, const Json& value, const std::string& path,
                        std::to_string (instance.point_indices.size ()));
   }
   if (const auto features = value.find ("features"); features != value.end ())
-    instance.feature_indices = reader.indexList (*features, Reader::join (path, "features"));
+    instance.feature_indices = reader.indexList (*features, Reader::join (path, "features"), -1);
   return instance;
 }
 

@@ -39,7 +39,8 @@ struct PCL_SYMMETRY_EXPORT Instance
   std::vector<int> point_indices;
 
   /** Indices of the keypoints (features) of this instance, in correspondence order: the k-th
-    * feature of every instance of a set is the same feature of the urshape. May be empty. */
+    * feature of every instance of a set is the same feature of the urshape; -1 where this
+    * instance has no counterpart of that feature (it dropped out). May be empty. */
   std::vector<int> feature_indices;
 
   /** Per-point residuals (metres, local units), parallel to point_indices; empty if unknown. */

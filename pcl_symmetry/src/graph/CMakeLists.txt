@@ -1,0 +1,1 @@
+target_sources(pcl_symmetry PRIVATE feature_graph.cpp)

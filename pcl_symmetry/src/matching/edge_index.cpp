@@ -1,0 +1,149 @@
+#include "edge_index.h"
+#include "matching_context.h"
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+
+namespace pcl_symmetry {
+namespace matching_detail {
+
+namespace {
+
+/** Components of the projected descriptors in the key. */
+constexpr Eigen::Index kDescriptorComponents = 3;
+
+/** How far (in units of the tolerances) a true match's invariants may move: the fitted
+  * transform spreads its error over both ends, and the edge direction errs as well. */
+constexpr float kAngleSlack = 2.0f;
+
+} // namespace
+
+EdgeIndex::EdgeIndex (const FeatureGraph& graph, const std::vector<char>& has_descriptor,
+                      const Tolerances& tolerances)
+  : graph_ (graph)
+{
+  // PCA of the descriptors: the projection onto the first components is a contraction, so
+  // descriptors within tolerance stay within tolerance in the key.
+  std::vector<int> described;
+  for (std::size_t i = 0; i < graph.numNodes (); ++i)
+    if (has_descriptor[i])
+      described.push_back (static_cast<int> (i));
+  const Eigen::Index length =
+      described.empty () ? 0 : static_cast<Eigen::Index> (graph.node (static_cast<std::size_t> (described[0])).descriptor.size ());
+  const Eigen::Index components = std::min (kDescriptorComponents, length);
+  mean_ = Eigen::VectorXf::Zero (length);
+  projection_ = Eigen::MatrixXf::Zero (components, length);
+  if (components > 0) {
+    Eigen::MatrixXd covariance = Eigen::MatrixXd::Zero (length, length);
+    Eigen::VectorXd mean = Eigen::VectorXd::Zero (length);
+    for (const int i : described)
+      mean += Eigen::Map<const Eigen::VectorXf> (graph.node (static_cast<std::size_t> (i)).descriptor.data (), length).cast<double> ();
+    mean /= static_cast<double> (described.size ());
+    for (const int i : described) {
+      const Eigen::VectorXd d =
+          Eigen::Map<const Eigen::VectorXf> (graph.node (static_cast<std::size_t> (i)).descriptor.data (), length).cast<double> () - mean;
+      covariance.noalias () += d * d.transpose ();
+    }
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver (covariance);
+    for (Eigen::Index c = 0; c < components; ++c)
+      projection_.row (c) = solver.eigenvectors ().col (length - 1 - c).transpose ().cast<float> ();
+    mean_ = mean.cast<float> ();
+  }
+
+  median_scale_ = std::max (graph.medianScale (), 1e-12f);
+  length_unit_ = static_cast<float> (tolerances.position * tolerances.epsilon) * median_scale_;
+  angle_unit_ = static_cast<float> (tolerances.normal * tolerances.epsilon);
+  descriptor_unit_ = static_cast<float> (tolerances.descriptor * tolerances.epsilon);
+  dimension_ = 5 + 2 * static_cast<std::size_t> (components);
+
+  for (const auto& [a, b] : graph.edges ())
+    if (has_descriptor[static_cast<std::size_t> (a)] && has_descriptor[static_cast<std::size_t> (b)]) {
+      entries_.emplace_back (a, b);
+      entries_.emplace_back (b, a);
+    }
+  std::vector<float> keys (entries_.size () * dimension_);
+  for (std::size_t e = 0; e < entries_.size (); ++e)
+    key (entries_[e].first, entries_[e].second, false, keys.data () + e * dimension_);
+  tree_.reset (new VectorKdTree (std::move (keys), dimension_));
+}
+
+EdgeIndex::~EdgeIndex () = default;
+
+void
+EdgeIndex::key (int a, int b, bool mirrored, float* out) const
+{
+  const FeatureNode& na = graph_.node (static_cast<std::size_t> (a));
+  const FeatureNode& nb = graph_.node (static_cast<std::size_t> (b));
+  const Eigen::Vector3f d = nb.position - na.position;
+  const float length = d.norm ();
+  const Eigen::Vector3f u = length > 0.0f ? Eigen::Vector3f (d / length) : Eigen::Vector3f::UnitX ();
+  const float ca = na.normal.dot (u);
+  const float cb = nb.normal.dot (u);
+  const Eigen::Vector3f pa = na.normal - ca * u;
+  const Eigen::Vector3f pb = nb.normal - cb * u;
+  // The dihedral angle between the normals around the edge, as a 2D vector scaled by the
+  // projections' lengths (continuous where a normal is parallel to the edge); a mirror
+  // flips its second component.
+  const float dihedral_cos = pa.dot (pb);
+  const float dihedral_sin = (mirrored ? -1.0f : 1.0f) * pa.cross (pb).dot (u);
+  out[0] = length / length_unit_;
+  out[1] = ca / (kAngleSlack * angle_unit_);
+  out[2] = cb / (kAngleSlack * angle_unit_);
+  out[3] = dihedral_cos / (kAngleSlack * angle_unit_);
+  out[4] = dihedral_sin / (kAngleSlack * angle_unit_);
+  const Eigen::Index components = projection_.rows ();
+  if (components > 0) {
+    const Eigen::Index n = static_cast<Eigen::Index> (na.descriptor.size ());
+    const Eigen::VectorXf qa =
+        projection_ * (Eigen::Map<const Eigen::VectorXf> (na.descriptor.data (), n) - mean_) / descriptor_unit_;
+    const Eigen::VectorXf qb =
+        projection_ * (Eigen::Map<const Eigen::VectorXf> (nb.descriptor.data (), n) - mean_) / descriptor_unit_;
+    for (Eigen::Index c = 0; c < components; ++c) {
+      out[5 + c] = qa (c);
+      out[5 + components + c] = qb (c);
+    }
+  }
+}
+
+void
+EdgeIndex::candidates (int a, int b, bool mirrored, std::vector<std::pair<int, int>>& found) const
+{
+  found.clear ();
+  std::vector<float> query (dimension_);
+  thread_local std::vector<VectorKdTree::Match> matches;
+  // Every component is scaled so that a true match moves it by at most 1 (the length by the
+  // edge's own scale relative to the median one).
+  const float scale = 0.5f * (graph_.node (static_cast<std::size_t> (a)).scale +
+                              graph_.node (static_cast<std::size_t> (b)).scale) / median_scale_;
+  const float radius = std::sqrt (scale * scale + static_cast<float> (dimension_ - 1));
+  for (int pass = 0; pass < (mirrored ? 2 : 1); ++pass) {
+    key (a, b, pass == 1, query.data ());
+    tree_->radiusSearch (query.data (), radius, matches);
+    for (const VectorKdTree::Match& match : matches)
+      found.push_back (entries_[match.first]);
+  }
+  std::sort (found.begin (), found.end ());
+  found.erase (std::unique (found.begin (), found.end ()), found.end ());
+}
+
+void
+EdgeIndex::nearest (int a, int b, bool mirrored, std::size_t k,
+                    std::vector<std::pair<int, int>>& found) const
+{
+  found.clear ();
+  std::vector<float> query (dimension_);
+  thread_local std::vector<VectorKdTree::Match> matches;
+  for (int pass = 0; pass < (mirrored ? 2 : 1); ++pass) {
+    key (a, b, pass == 1, query.data ());
+    tree_->nearestKSearch (query.data (), k, matches);
+    for (const VectorKdTree::Match& match : matches)
+      found.push_back (entries_[match.first]);
+  }
+  std::sort (found.begin (), found.end ());
+  found.erase (std::unique (found.begin (), found.end ()), found.end ());
+}
+
+} // namespace matching_detail
+} // namespace pcl_symmetry

@@ -1,0 +1,95 @@
+#include "vector_kdtree.h"
+
+#include <nanoflann.hpp>
+
+#include <algorithm>
+
+namespace pcl_symmetry {
+namespace matching_detail {
+
+namespace {
+
+struct FlatAdaptor
+{
+  const std::vector<float>* data = nullptr;
+  std::size_t dimension = 1;
+
+  std::size_t
+  kdtree_get_point_count () const
+  {
+    return data->size () / dimension;
+  }
+  float
+  kdtree_get_pt (std::size_t i, std::size_t dim) const
+  {
+    return (*data)[i * dimension + dim];
+  }
+  template <class Box>
+  bool
+  kdtree_get_bbox (Box&) const
+  {
+    return false;
+  }
+};
+
+using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, FlatAdaptor>,
+                                                 FlatAdaptor, -1, std::uint32_t>;
+
+} // namespace
+
+struct VectorKdTree::Impl
+{
+  std::vector<float> data;
+  FlatAdaptor adaptor;
+  std::unique_ptr<Tree> tree;
+};
+
+VectorKdTree::VectorKdTree (std::vector<float> data, std::size_t dimension) : impl_ (new Impl)
+{
+  impl_->data = std::move (data);
+  impl_->adaptor.data = &impl_->data;
+  impl_->adaptor.dimension = std::max<std::size_t> (dimension, 1);
+  if (!impl_->data.empty ())
+    impl_->tree.reset (new Tree (static_cast<int> (impl_->adaptor.dimension), impl_->adaptor,
+                                 nanoflann::KDTreeSingleIndexAdaptorParams (16)));
+}
+
+VectorKdTree::~VectorKdTree () = default;
+
+std::size_t
+VectorKdTree::rows () const
+{
+  return impl_->data.size () / impl_->adaptor.dimension;
+}
+
+void
+VectorKdTree::nearestKSearch (const float* query, std::size_t k, std::vector<Match>& found) const
+{
+  found.clear ();
+  k = std::min (k, rows ());
+  if (k == 0 || !impl_->tree)
+    return;
+  std::vector<std::uint32_t> indices (k);
+  std::vector<float> distances (k);
+  k = impl_->tree->knnSearch (query, k, indices.data (), distances.data ());
+  found.resize (k);
+  for (std::size_t i = 0; i < k; ++i)
+    found[i] = Match (indices[i], distances[i]);
+  std::sort (found.begin (), found.end (), [] (const Match& a, const Match& b) {
+    return a.second < b.second || (a.second == b.second && a.first < b.first);
+  });
+}
+
+void
+VectorKdTree::radiusSearch (const float* query, float radius, std::vector<Match>& found) const
+{
+  found.clear ();
+  if (!impl_->tree)
+    return;
+  nanoflann::RadiusResultSet<float, std::uint32_t> result (radius * radius, found);
+  impl_->tree->findNeighbors (result, query, nanoflann::SearchParams (32, 0.0f, false));
+  std::sort (found.begin (), found.end ());
+}
+
+} // namespace matching_detail
+} // namespace pcl_symmetry
