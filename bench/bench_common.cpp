@@ -362,7 +362,7 @@ detectOurs (const Cloud::ConstPtr& cloud, const Normals::ConstPtr& normals,
   return k;
 }
 
-pcl::PointCloud<RingCurvatureSignature32>
+pcl::PointCloud<RingCurvatureSignature56>
 describeOurs (const Cloud::ConstPtr& cloud, const Normals::ConstPtr& normals,
               const Keypoints& keypoints, unsigned threads, double* milliseconds)
 {
@@ -374,7 +374,7 @@ describeOurs (const Cloud::ConstPtr& cloud, const Normals::ConstPtr& normals,
   describer.setIndices (indices);
   describer.setScales (keypoints.scales);
   describer.setNumberOfThreads (threads);
-  pcl::PointCloud<RingCurvatureSignature32> out;
+  pcl::PointCloud<RingCurvatureSignature56> out;
   if (!keypoints.indices.empty ())
     describer.compute (out);
   if (milliseconds)
@@ -420,10 +420,10 @@ describeShot (const Cloud::ConstPtr& cloud, const Normals::ConstPtr& normals,
 }
 
 DescriptorSet
-toDescriptorSet (const pcl::PointCloud<RingCurvatureSignature32>& signatures, double ms)
+toDescriptorSet (const pcl::PointCloud<RingCurvatureSignature56>& signatures, double ms)
 {
   DescriptorSet set;
-  set.dimension = RingCurvatureSignature32::descriptorSize ();
+  set.dimension = RingCurvatureSignature56::descriptorSize ();
   for (const auto& s : signatures)
     set.values.insert (set.values.end (), s.histogram, s.histogram + set.dimension);
   set.milliseconds = ms;

@@ -176,7 +176,7 @@ detectOurs (const Cloud::ConstPtr& cloud, const Normals::ConstPtr& normals,
 
 /** RingCurvatureHistogram at \a keypoints, each with its own scale, with \a threads OpenMP
   * threads (0 = OpenMP's default). */
-pcl::PointCloud<RingCurvatureSignature32>
+pcl::PointCloud<RingCurvatureSignature56>
 describeOurs (const Cloud::ConstPtr& cloud, const Normals::ConstPtr& normals,
               const Keypoints& keypoints, unsigned threads, double* milliseconds = nullptr);
 
@@ -222,9 +222,9 @@ DescriptorSet
 describeShot (const Cloud::ConstPtr& cloud, const Normals::ConstPtr& normals,
               const Keypoints& keypoints, RadiusRule rule, int threads);
 
-/** Our signatures as a DescriptorSet (32 floats a row). */
+/** Our signatures as a DescriptorSet (56 floats a row). */
 DescriptorSet
-toDescriptorSet (const pcl::PointCloud<RingCurvatureSignature32>& signatures, double ms);
+toDescriptorSet (const pcl::PointCloud<RingCurvatureSignature56>& signatures, double ms);
 
 // -------------------------------------------------------------------------------- metrics
 

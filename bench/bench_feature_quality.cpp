@@ -355,9 +355,10 @@ runQuality (const std::string& name, const std::string& source, bool metres,
   const PrecisionResult ring_own = descriptorPrecision (
       ours_a, ring_a, ours_b, ring_b, motion, ours_rep.is_repeated,
       [] (const float* x, const float* y, int) {
-        pcl_symmetry::RingCurvatureSignature32 p, q;
-        std::copy (x, x + 32, p.histogram);
-        std::copy (y, y + 32, q.histogram);
+        constexpr int size = pcl_symmetry::RingCurvatureSignature56::descriptorSize ();
+        pcl_symmetry::RingCurvatureSignature56 p, q;
+        std::copy (x, x + size, p.histogram);
+        std::copy (y, y + size, q.histogram);
         return pcl_symmetry::ringCurvatureDistance (p, q);
       });
   const DescriptorSet fpfh_a = describeFpfh (a, normals_a, ours_a, o.radius_rule, o.threads);

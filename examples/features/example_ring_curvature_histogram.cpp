@@ -40,7 +40,7 @@ main (int argc, char** argv)
   rch.setInputNormals (cloud);
   rch.setIndices (queries);
   rch.setScales (std::vector<float> (queries->size (), scale));
-  pcl::PointCloud<pcl_symmetry::RingCurvatureSignature32> descriptors;
+  pcl::PointCloud<pcl_symmetry::RingCurvatureSignature56> descriptors;
   rch.compute (descriptors);
   if (descriptors.empty ())
     return 1; // compute() has logged why

@@ -3,15 +3,13 @@
 #include <pcl_symmetry/generation/generate_scene.h>
 
 #include <pcl/kdtree/kdtree_flann.h>
-#include <pcl/kdtree/impl/kdtree_flann.hpp> // KdTreeFLANN<RingCurvatureSignature32> is ours to build
+#include <pcl/kdtree/impl/kdtree_flann.hpp> // KdTreeFLANN<RingCurvatureSignature56> is ours to build
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
-
-#include <flann/algorithms/dist.h>
 
 #include <algorithm>
 #include <cmath>
@@ -25,9 +23,9 @@
 namespace {
 
 using Cloud = pcl::PointCloud<pcl::PointNormal>;
-using Descriptors = pcl::PointCloud<pcl_symmetry::RingCurvatureSignature32>;
+using Descriptors = pcl::PointCloud<pcl_symmetry::RingCurvatureSignature56>;
 using Rch = pcl_symmetry::RingCurvatureHistogram<pcl::PointNormal, pcl::PointNormal>;
-constexpr int kSize = pcl_symmetry::RingCurvatureSignature32::descriptorSize ();
+constexpr int kSize = pcl_symmetry::RingCurvatureSignature56::descriptorSize ();
 
 constexpr float kEps = 0.2f;           // the keypoint scale of every synthetic shape, metres
 constexpr double kDensity = 40000.0;   // points per square metre (about 5000 in N(k))
@@ -159,7 +157,7 @@ randomMotion (std::uint32_t seed, bool mirror)
 }
 
 /** The descriptor of point 0 of \a cloud at scale \a eps. */
-pcl_symmetry::RingCurvatureSignature32
+pcl_symmetry::RingCurvatureSignature56
 describeKeypoint (const Cloud::ConstPtr& cloud, float eps = kEps)
 {
   Rch rch;
@@ -170,11 +168,11 @@ describeKeypoint (const Cloud::ConstPtr& cloud, float eps = kEps)
   Descriptors out;
   rch.compute (out);
   EXPECT_EQ (out.size (), 1u);
-  return out.empty () ? pcl_symmetry::RingCurvatureSignature32 () : out[0];
+  return out.empty () ? pcl_symmetry::RingCurvatureSignature56 () : out[0];
 }
 
 bool
-allNaN (const pcl_symmetry::RingCurvatureSignature32& d)
+allNaN (const pcl_symmetry::RingCurvatureSignature56& d)
 {
   for (const float v : d.histogram)
     if (!std::isnan (v))
@@ -183,87 +181,195 @@ allNaN (const pcl_symmetry::RingCurvatureSignature32& d)
 }
 
 void
-expectNormalised (const pcl_symmetry::RingCurvatureSignature32& d)
+expectNormalised (const pcl_symmetry::RingCurvatureSignature56& d)
 {
   for (int ring = 0; ring < pcl_symmetry::kRingCurvatureRings; ++ring) {
     float sum = 0.0f;
-    for (int bin = 0; bin < pcl_symmetry::kRingCurvatureBins; ++bin) {
-      const float v = d.histogram[ring * pcl_symmetry::kRingCurvatureBins + bin];
+    for (int cell = 0; cell < pcl_symmetry::kRingCurvatureCells; ++cell) {
+      const float v = d.histogram[ring * pcl_symmetry::kRingCurvatureCells + cell];
       EXPECT_GE (v, 0.0f);
-      sum += v;
+      sum += v * v;
     }
     EXPECT_NEAR (sum, 1.0f, 1e-4f) << "ring " << ring;
   }
 }
 
-/** The expected bins of one ring whose samples all have dimensionless curvature c. */
+/** The soft bins (weights per bin of one axis) of a dimensionless curvature c. */
 std::vector<float>
-softBins (float c)
+axisBins (float c)
 {
-  std::vector<float> bins (pcl_symmetry::kRingCurvatureBins, 0.0f);
-  const float s =
-      (pcl_symmetry::ringCurvatureCoordinate (c) + 1.0f) * 0.5f * pcl_symmetry::kRingCurvatureBins -
-      0.5f;
-  const int low = static_cast<int> (std::floor (s));
-  bins[low] = 1.0f - (s - low);
-  bins[low + 1] = s - low;
+  constexpr int kBins = pcl_symmetry::kRingCurvatureBins;
+  std::vector<float> bins (kBins, 0.0f);
+  const float s = (pcl_symmetry::ringCurvatureCoordinate (c) + 1.0f) * 0.5f * kBins - 0.5f;
+  if (s <= 0.0f)
+    bins[0] = 1.0f;
+  else if (s >= kBins - 1)
+    bins[kBins - 1] = 1.0f;
+  else {
+    const int low = static_cast<int> (std::floor (s));
+    bins[low] = 1.0f - (s - low);
+    bins[low + 1] = s - low;
+  }
   return bins;
+}
+
+/** The expected stored cells (square roots of shares) of one ring whose samples all have
+  * dimensionless principal curvatures (c_max, c_min). */
+std::vector<float>
+ringCells (float c_max, float c_min)
+{
+  constexpr int kBins = pcl_symmetry::kRingCurvatureBins;
+  const std::vector<float> a = axisBins (c_max), b = axisBins (c_min);
+  std::vector<float> cells (pcl_symmetry::kRingCurvatureCells, 0.0f);
+  for (int i = 0; i < kBins; ++i)
+    for (int j = 0; j < kBins; ++j)
+      cells[pcl_symmetry::ringCurvatureCellIndex (0, std::max (i, j), std::min (i, j))] += a[i] * b[j];
+  for (float& v : cells)
+    v = std::sqrt (v);
+  return cells;
 }
 
 // ---------------------------------------------------------------------------------------------
 
 TEST (RingCurvatureBinning, SoftBinsAndNormalisation)
 {
+  using pcl_symmetry::ringCurvatureCellIndex;
   pcl_symmetry::RingCurvatureAccumulator accumulator;
-  EXPECT_FALSE (accumulator.add (0.001f, 0.0f)); // inside the inner exclusion radius
-  EXPECT_FALSE (accumulator.add (2.0f, 0.0f));   // outside N(k)
-  EXPECT_FALSE (accumulator.add (0.5f, std::numeric_limits<float>::quiet_NaN ()));
-  EXPECT_TRUE (accumulator.add (0.1f, 0.0f));    // ring 0, flat: bins 3 and 4 half each
-  EXPECT_TRUE (accumulator.add (0.3f, 1e6f));    // ring 1, clamped into the last bin
-  EXPECT_TRUE (accumulator.add (0.3f, -1e6f));   // ring 1, clamped into the first bin
-  EXPECT_TRUE (accumulator.add (1.0f, 1.0f));    // ring 3 (the outer edge belongs to it)
+  EXPECT_FALSE (accumulator.add (-0.1f, 0.0f, 0.0f)); // not a squared distance
+  EXPECT_FALSE (accumulator.add (2.0f, 0.0f, 0.0f));  // outside N(k)
+  EXPECT_FALSE (accumulator.add (0.5f, std::numeric_limits<float>::quiet_NaN (), 0.0f));
+  // Ring 0 whole (u <= 1/4: at or inside ring 0's centre), flat: bin 3 on both axes.
+  EXPECT_TRUE (accumulator.add (0.1f, 0.0f, 0.0f));
+  // Ring 0 whole, an edge-like sample clamped into (bin 6, bin 3); given in the wrong order.
+  EXPECT_TRUE (accumulator.add (0.2f, 0.0f, 1e6f));
+  // u = 1/2: halfway between the ring centres, so half a sample in each ring; a concave
+  // corner, (bin 0, bin 0).
+  EXPECT_TRUE (accumulator.add (0.5f, -1e6f, -1e6f));
+  // Ring 1 whole (u >= 3/4; the outer edge belongs to it), a sphere of radius eps:
+  // c = 1, t = 1/2, s = 4.75 on both axes.
+  EXPECT_TRUE (accumulator.add (1.0f, 1.0f, 1.0f));
   EXPECT_EQ (accumulator.count (), 4);
-  pcl_symmetry::RingCurvatureSignature32 d;
+  pcl_symmetry::RingCurvatureSignature56 d;
   accumulator.finish (d);
-  EXPECT_FLOAT_EQ (d.histogram[3], 0.5f);
-  EXPECT_FLOAT_EQ (d.histogram[4], 0.5f);
-  EXPECT_FLOAT_EQ (d.histogram[8 + 0], 0.5f);
-  EXPECT_FLOAT_EQ (d.histogram[8 + 7], 0.5f);
-  for (int bin = 0; bin < 8; ++bin)
-    EXPECT_EQ (d.histogram[16 + bin], 0.0f); // empty ring 2: zeros
-  const std::vector<float> sphere = softBins (1.0f); // t = 0.5: halfway between bins 5 and 6
-  EXPECT_NEAR (sphere[5], 0.5f, 1e-5f);
-  for (int bin = 0; bin < 8; ++bin)
-    EXPECT_NEAR (d.histogram[24 + bin], sphere[bin], 1e-6f);
+  // Ring 0 has weight 2.5: 1 flat, 1 edge, 0.5 corner.
+  EXPECT_FLOAT_EQ (d.histogram[ringCurvatureCellIndex (0, 3, 3)], std::sqrt (1.0f / 2.5f));
+  EXPECT_FLOAT_EQ (d.histogram[ringCurvatureCellIndex (0, 6, 3)], std::sqrt (1.0f / 2.5f));
+  EXPECT_FLOAT_EQ (d.histogram[ringCurvatureCellIndex (0, 0, 0)], std::sqrt (0.5f / 2.5f));
+  // Ring 1 has weight 1.5: 0.5 corner, 1 sphere split over (4, 4), (5, 4) + (4, 5), (5, 5).
+  EXPECT_FLOAT_EQ (d.histogram[ringCurvatureCellIndex (1, 0, 0)], std::sqrt (0.5f / 1.5f));
+  EXPECT_NEAR (d.histogram[ringCurvatureCellIndex (1, 4, 4)], std::sqrt (0.0625f / 1.5f), 1e-5f);
+  EXPECT_NEAR (d.histogram[ringCurvatureCellIndex (1, 5, 4)], std::sqrt (0.375f / 1.5f), 1e-5f);
+  EXPECT_NEAR (d.histogram[ringCurvatureCellIndex (1, 5, 5)], std::sqrt (0.5625f / 1.5f), 1e-5f);
+  expectNormalised (d);
+
+  // An empty ring is all zeros.
+  accumulator.reset ();
+  EXPECT_EQ (accumulator.count (), 0);
+  EXPECT_TRUE (accumulator.add (0.0f, 0.0f, 0.0f));
+  accumulator.finish (d);
+  for (int cell = 0; cell < pcl_symmetry::kRingCurvatureCells; ++cell)
+    EXPECT_EQ (d.histogram[ringCurvatureCellIndex (1, 0, 0) + cell], 0.0f);
+  EXPECT_FLOAT_EQ (d.histogram[ringCurvatureCellIndex (0, 3, 3)], 1.0f);
 }
 
-TEST (RingCurvatureBinning, RadialNormalCurvatureKnownValues)
+/** Fit the principal curvatures at \a p from the exact surface (\a surface: point and normal
+  * of parameters a, b) sampled on a small ring of neighbours around it. */
+bool
+fitOn (const std::function<void (double, double, Eigen::Vector3d&, Eigen::Vector3d&)>& surface,
+       const Eigen::Matrix3d& rotation, float& kappa_max, float& kappa_min)
 {
-  // Sphere of radius 0.5 with outward normals: 1 / R for any pair; inward: -1 / R.
-  const Eigen::Vector3f n_k (0, 0, 1), p_k (0, 0, 0.5f);
-  const Eigen::Vector3f n_j = Eigen::Vector3f (0.6f, 0, 0.8f);
-  EXPECT_NEAR (pcl_symmetry::radialNormalCurvature (p_k, n_k, 0.5f * n_j, n_j), 2.0f, 1e-5f);
-  EXPECT_NEAR (pcl_symmetry::radialNormalCurvature (p_k, -n_k, 0.5f * n_j, -n_j), -2.0f, 1e-5f);
-  // Plane: zero, even when the keypoint is off the surface.
-  EXPECT_EQ (pcl_symmetry::radialNormalCurvature (Eigen::Vector3f (0, 0, 0.1f), n_k,
-                                                  Eigen::Vector3f (1, 2, 0), n_k),
-             0.0f);
+  Eigen::Vector3d p, n;
+  surface (0.0, 0.0, p, n);
+  pcl_symmetry::ShapeOperatorFit fit ((rotation * n).cast<float> ());
+  for (int i = 0; i < 12; ++i) {
+    const double angle = 2 * kPi * i / 12, r = 0.01 * (1 + i % 3);
+    Eigen::Vector3d q, m;
+    surface (r * std::cos (angle), r * std::sin (angle), q, m);
+    fit.add ((rotation * (q - p)).cast<float> (), (rotation * m).cast<float> ());
+  }
+  return fit.solve (kappa_max, kappa_min);
+}
+
+TEST (RingCurvatureBinning, ShapeOperatorFitKnownValues)
+{
+  const double radius = 0.5;
+  const auto sphere = [radius] (double a, double b, Eigen::Vector3d& p, Eigen::Vector3d& n) {
+    // Parameters a, b: tangent offsets at the north pole.
+    n = Eigen::Vector3d (a, b, std::sqrt (std::max (0.0, radius * radius - a * a - b * b))) / radius;
+    p = radius * n;
+  };
+  const auto inward = [&sphere] (double a, double b, Eigen::Vector3d& p, Eigen::Vector3d& n) {
+    sphere (a, b, p, n);
+    n = -n;
+  };
+  const auto cylinder = [radius] (double a, double b, Eigen::Vector3d& p, Eigen::Vector3d& n) {
+    n = Eigen::Vector3d (0, b, std::sqrt (radius * radius - b * b)) / radius;
+    p = radius * n + Eigen::Vector3d (a, 0, 0);
+  };
+  const auto saddle = [] (double a, double b, Eigen::Vector3d& p, Eigen::Vector3d& n) {
+    // z = (a^2 - b^2) / 2: principal curvatures +1 and -1 at the origin (normal up, the
+    // surface bends toward it along a: negative in our sign, away along b: positive).
+    p = Eigen::Vector3d (a, b, 0.5 * (a * a - b * b));
+    n = Eigen::Vector3d (-a, b, 1).normalized ();
+  };
+  const auto plane = [] (double a, double b, Eigen::Vector3d& p, Eigen::Vector3d& n) {
+    p = Eigen::Vector3d (a, b, 0.3);
+    n = Eigen::Vector3d (0, 0, 1);
+  };
+  for (const bool mirror : {false, true}) {
+    Eigen::Matrix3d rotation =
+        Eigen::AngleAxisd (0.7, Eigen::Vector3d (1, 2, 3).normalized ()).toRotationMatrix ();
+    if (mirror)
+      rotation *= Eigen::Vector3d (1, 1, -1).asDiagonal ();
+    float high = 0.0f, low = 0.0f;
+    ASSERT_TRUE (fitOn (sphere, rotation, high, low));
+    EXPECT_NEAR (high, 2.0f, 1e-3f);
+    EXPECT_NEAR (low, 2.0f, 1e-3f);
+    ASSERT_TRUE (fitOn (inward, rotation, high, low));
+    EXPECT_NEAR (high, -2.0f, 1e-3f);
+    EXPECT_NEAR (low, -2.0f, 1e-3f);
+    ASSERT_TRUE (fitOn (cylinder, rotation, high, low));
+    EXPECT_NEAR (high, 2.0f, 1e-3f);
+    EXPECT_NEAR (low, 0.0f, 1e-3f);
+    ASSERT_TRUE (fitOn (saddle, rotation, high, low));
+    EXPECT_NEAR (high, 1.0f, 2e-3f);
+    EXPECT_NEAR (low, -1.0f, 2e-3f);
+    ASSERT_TRUE (fitOn (plane, rotation, high, low));
+    EXPECT_NEAR (high, 0.0f, 1e-6f);
+    EXPECT_NEAR (low, 0.0f, 1e-6f);
+  }
+  // Degenerate: no neighbour, one, all on one line, or none with a tangential offset.
+  pcl_symmetry::ShapeOperatorFit fit (Eigen::Vector3f (0, 0, 1));
+  float high = 7.0f, low = 7.0f;
+  EXPECT_FALSE (fit.solve (high, low));
+  EXPECT_FALSE (fit.add (Eigen::Vector3f (0, 0, 0.1f), Eigen::Vector3f (0, 0, 1)));
+  EXPECT_FALSE (fit.add (Eigen::Vector3f (0.1f, 0, 0), Eigen::Vector3f (NAN, 0, 1)));
+  EXPECT_TRUE (fit.add (Eigen::Vector3f (0.1f, 0, 0), Eigen::Vector3f (0.1f, 0, 1).normalized ()));
+  EXPECT_FALSE (fit.solve (high, low));
+  EXPECT_TRUE (fit.add (Eigen::Vector3f (-0.2f, 0, 0), Eigen::Vector3f (-0.2f, 0, 1).normalized ()));
+  EXPECT_EQ (fit.count (), 2);
+  EXPECT_FALSE (fit.solve (high, low));
+  EXPECT_EQ (high, 7.0f);
+  EXPECT_EQ (low, 7.0f);
 }
 
 TEST (RingCurvatureHistogram, PlaneAndSphereHaveTheirKnownHistograms)
 {
   const std::vector<Shape> all = shapes ();
-  const pcl_symmetry::RingCurvatureSignature32 plane = describeKeypoint (sampleShape (all[0], kDensity, 1));
-  const pcl_symmetry::RingCurvatureSignature32 sphere = describeKeypoint (sampleShape (all[1], kDensity, 1));
+  const pcl_symmetry::RingCurvatureSignature56 plane = describeKeypoint (sampleShape (all[0], kDensity, 1));
+  const pcl_symmetry::RingCurvatureSignature56 sphere = describeKeypoint (sampleShape (all[1], kDensity, 1));
   ASSERT_EQ (all[1].name.substr (0, 6), "sphere");
   expectNormalised (plane);
   expectNormalised (sphere);
-  const std::vector<float> flat = softBins (0.0f);
-  const std::vector<float> round = softBins (kEps / 0.15f);
+  // Flat: (bin 3, bin 3) whole; a sphere of radius 0.15 at eps 0.2: c = 4/3 on both axes.
+  const std::vector<float> flat = ringCells (0.0f, 0.0f);
+  const std::vector<float> round = ringCells (kEps / 0.15f, kEps / 0.15f);
+  EXPECT_FLOAT_EQ (flat[pcl_symmetry::ringCurvatureCellIndex (0, 3, 3)], 1.0f);
   for (int ring = 0; ring < pcl_symmetry::kRingCurvatureRings; ++ring)
-    for (int bin = 0; bin < pcl_symmetry::kRingCurvatureBins; ++bin) {
-      EXPECT_NEAR (plane.histogram[ring * 8 + bin], flat[bin], 1e-5f);
-      EXPECT_NEAR (sphere.histogram[ring * 8 + bin], round[bin], 1e-3f);
+    for (int cell = 0; cell < pcl_symmetry::kRingCurvatureCells; ++cell) {
+      const int i = ring * pcl_symmetry::kRingCurvatureCells + cell;
+      EXPECT_NEAR (plane.histogram[i], flat[cell], 1e-5f) << "ring " << ring << " cell " << cell;
+      EXPECT_NEAR (sphere.histogram[i], round[cell], 1e-3f) << "ring " << ring << " cell " << cell;
     }
 }
 
@@ -285,8 +391,8 @@ TEST (RingCurvatureHistogram, ScaleConsistent)
 TEST (RingCurvatureHistogram, InvariantToRigidMotionAndReflectionAndDensity)
 {
   const std::vector<Shape> all = shapes ();
-  std::vector<pcl_symmetry::RingCurvatureSignature32> reference;
-  float worst_same = 0.0f;
+  std::vector<pcl_symmetry::RingCurvatureSignature56> reference;
+  float worst_same = 0.0f, worst_half = 0.0f;
   for (std::size_t s = 0; s < all.size (); ++s) {
     const Cloud::Ptr cloud = sampleShape (all[s], kDensity, 11);
     reference.push_back (describeKeypoint (cloud));
@@ -298,11 +404,18 @@ TEST (RingCurvatureHistogram, InvariantToRigidMotionAndReflectionAndDensity)
           pcl_symmetry::ringCurvatureDistance (reference.back (),
                                                describeKeypoint (sampleShape (all[s], kDensity, 11, motion)));
       EXPECT_LT (moved, 2e-3f) << all[s].name << (mirror ? " mirrored" : " rotated");
-      // Another random sample at half the density, moved: still close.
+      // Another random sample at the same density, moved: close.
       const float resampled = pcl_symmetry::ringCurvatureDistance (
-          reference.back (), describeKeypoint (sampleShape (all[s], kDensity / 2, 12, motion)));
+          reference.back (), describeKeypoint (sampleShape (all[s], kDensity, 12, motion)));
       EXPECT_LT (resampled, 0.03f) << all[s].name << (mirror ? " mirrored" : " rotated");
       worst_same = std::max (worst_same, resampled);
+      // At half the density: the curvature fits (20 nearest points) reach sqrt 2 times
+      // farther, so the bands of high curvature along edges and corners widen; exact for
+      // planes, spheres and cylinders.
+      const float half = pcl_symmetry::ringCurvatureDistance (
+          reference.back (), describeKeypoint (sampleShape (all[s], kDensity / 2, 13, motion)));
+      EXPECT_LT (half, 0.1f) << all[s].name << (mirror ? " mirrored" : " rotated");
+      worst_half = std::max (worst_half, half);
     }
   }
   // Different shapes are far apart, compared with the same shape resampled.
@@ -311,9 +424,11 @@ TEST (RingCurvatureHistogram, InvariantToRigidMotionAndReflectionAndDensity)
     for (std::size_t b = a + 1; b < all.size (); ++b) {
       const float d = pcl_symmetry::ringCurvatureDistance (reference[a], reference[b]);
       EXPECT_GT (d, 3 * worst_same) << all[a].name << " vs " << all[b].name;
+      EXPECT_GT (d, worst_half) << all[a].name << " vs " << all[b].name;
       closest_different = std::min (closest_different, d);
     }
   RecordProperty ("worst_same_shape_distance", std::to_string (worst_same));
+  RecordProperty ("worst_half_density_distance", std::to_string (worst_half));
   RecordProperty ("closest_different_shapes_distance", std::to_string (closest_different));
 }
 
@@ -323,21 +438,18 @@ TEST (RingCurvatureHistogram, KdTreeFindsTheSameShape)
   Descriptors::Ptr database (new Descriptors);
   for (const Shape& shape : all)
     database->push_back (describeKeypoint (sampleShape (shape, kDensity, 21)));
-  pcl::KdTreeFLANN<pcl_symmetry::RingCurvatureSignature32> l2_tree;
-  l2_tree.setInputCloud (database);
-  pcl::KdTreeFLANN<pcl_symmetry::RingCurvatureSignature32, flann::L1<float>> cdf_tree;
-  cdf_tree.setPointRepresentation (pcl::make_shared<pcl_symmetry::RingCurvatureCdfRepresentation> ());
-  cdf_tree.setInputCloud (database);
+  pcl::KdTreeFLANN<pcl_symmetry::RingCurvatureSignature56> tree;
+  tree.setInputCloud (database);
   for (std::size_t s = 0; s < all.size (); ++s) {
-    const pcl_symmetry::RingCurvatureSignature32 query = describeKeypoint (
+    const pcl_symmetry::RingCurvatureSignature56 query = describeKeypoint (
         sampleShape (all[s], kDensity / 2, 22, randomMotion (static_cast<std::uint32_t> (s), s % 2 == 1)));
     pcl::Indices index;
-    std::vector<float> distance;
-    ASSERT_EQ (l2_tree.nearestKSearch (query, 1, index, distance), 1);
-    EXPECT_EQ (index[0], static_cast<int> (s)) << all[s].name << " (L2 over bins)";
-    ASSERT_EQ (cdf_tree.nearestKSearch (query, 1, index, distance), 1);
-    EXPECT_EQ (index[0], static_cast<int> (s)) << all[s].name << " (L1 over CDFs)";
-    EXPECT_NEAR (distance[0], pcl_symmetry::ringCurvatureDistance (query, (*database)[index[0]]), 1e-5f);
+    std::vector<float> squared_l2;
+    ASSERT_EQ (tree.nearestKSearch (query, 1, index, squared_l2), 1);
+    EXPECT_EQ (index[0], static_cast<int> (s)) << all[s].name;
+    // The kd-tree's L2 is ringCurvatureDistance up to the factor sqrt (2 R).
+    EXPECT_NEAR (std::sqrt (squared_l2[0] / (2.0f * pcl_symmetry::kRingCurvatureRings)),
+                 pcl_symmetry::ringCurvatureDistance (query, (*database)[index[0]]), 1e-5f);
   }
 }
 
@@ -351,18 +463,19 @@ TEST (RingCurvatureDistance, Properties)
   EXPECT_EQ (pcl_symmetry::ringCurvatureDistance (a, b), pcl_symmetry::ringCurvatureDistance (b, a));
   EXPECT_LE (pcl_symmetry::ringCurvatureDistance (a, b), 1.0f);
 
-  // All mass in bin 0 vs all in bin 7, every ring: the maximum, 1.
-  pcl_symmetry::RingCurvatureSignature32 low{}, high{}, empty{};
-  for (int ring = 0; ring < 4; ++ring) {
-    low.histogram[ring * 8] = 1.0f;
-    high.histogram[ring * 8 + 7] = 1.0f;
+  // All mass in cell 0 vs all in the last cell, every ring: no common cell, the maximum, 1.
+  pcl_symmetry::RingCurvatureSignature56 low{}, high{}, empty{};
+  for (int ring = 0; ring < pcl_symmetry::kRingCurvatureRings; ++ring) {
+    low.histogram[ring * pcl_symmetry::kRingCurvatureCells] = 1.0f;
+    high.histogram[(ring + 1) * pcl_symmetry::kRingCurvatureCells - 1] = 1.0f;
   }
   EXPECT_FLOAT_EQ (pcl_symmetry::ringCurvatureDistance (low, high), 1.0f);
-  // Empty rings: as if the mass lay beyond the last bin.
-  EXPECT_FLOAT_EQ (pcl_symmetry::ringCurvatureDistance (empty, high), 1.0f / 7.0f);
-  EXPECT_FLOAT_EQ (pcl_symmetry::ringCurvatureDistance (empty, low), 8.0f / 7.0f);
+  // Empty rings: squared distance 1/2 from any non-empty ring.
+  EXPECT_FLOAT_EQ (pcl_symmetry::ringCurvatureDistance (empty, high), std::sqrt (0.5f));
+  EXPECT_FLOAT_EQ (pcl_symmetry::ringCurvatureDistance (empty, low), std::sqrt (0.5f));
+  EXPECT_EQ (pcl_symmetry::ringCurvatureDistance (empty, empty), 0.0f);
 
-  pcl_symmetry::RingCurvatureSignature32 invalid = a;
+  pcl_symmetry::RingCurvatureSignature56 invalid = a;
   invalid.histogram[9] = std::numeric_limits<float>::quiet_NaN ();
   EXPECT_EQ (pcl_symmetry::ringCurvatureDistance (invalid, a), std::numeric_limits<float>::infinity ());
   EXPECT_EQ (pcl_symmetry::ringCurvatureDistance (a, invalid), std::numeric_limits<float>::infinity ());
@@ -395,7 +508,7 @@ TEST (RingCurvatureHistogram, NaNAndTooFewNeighboursGiveNaN)
   expectNormalised (out[0]);
   EXPECT_TRUE (allNaN (out[1]));
   EXPECT_TRUE (allNaN (out[2]));
-  expectNormalised (out[3]); // its nearest point with a normal (point 1 itself) gives n_k
+  expectNormalised (out[3]); // its own normal is not needed: its neighbours have normals
   EXPECT_EQ (pcl_symmetry::ringCurvatureDistance (out[0], out[1]),
              std::numeric_limits<float>::infinity ());
 
@@ -549,6 +662,10 @@ TEST (RingCurvatureHistogram, SettersRejectImpossibleValues)
 {
   Rch rch;
   EXPECT_EQ (rch.getMinNeighbors (), 10);
+  EXPECT_EQ (rch.getCurvatureNeighbors (), 20);
+  EXPECT_THROW (rch.setCurvatureNeighbors (2), pcl_symmetry::ParameterError);
+  EXPECT_NO_THROW (rch.setCurvatureNeighbors (3));
+  EXPECT_EQ (rch.getCurvatureNeighbors (), 3);
   EXPECT_EQ (rch.getClassName (), "RingCurvatureHistogram");
   EXPECT_THROW (rch.setMinNeighbors (2), pcl_symmetry::ParameterError);
   EXPECT_NO_THROW (rch.setMinNeighbors (3));

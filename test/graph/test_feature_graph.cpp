@@ -343,12 +343,12 @@ TEST (FeatureGraph, FromEdgesRejectsBadEdgesAndNodes)
 TEST (FeatureGraph, FromKeypointsSkipsInvalidKeypoints)
 {
   pcl::PointCloud<pcl_symmetry::PointKeypoint> keypoints;
-  pcl::PointCloud<pcl_symmetry::RingCurvatureSignature32> descriptors;
+  pcl::PointCloud<pcl_symmetry::RingCurvatureSignature56> descriptors;
   for (int i = 0; i < 12; ++i) {
     keypoints.push_back (makeKeypoint (0.1f * i + 0.007f * i * i, 0.03f * std::sin (1.7f * i),
                                       0.0f, 0.02f + 0.01f * i));
-    pcl_symmetry::RingCurvatureSignature32 d;
-    for (int b = 0; b < 32; ++b)
+    pcl_symmetry::RingCurvatureSignature56 d;
+    for (int b = 0; b < pcl_symmetry::RingCurvatureSignature56::descriptorSize (); ++b)
       d.histogram[b] = static_cast<float> (i * 100 + b);
     descriptors.push_back (d);
   }
@@ -369,13 +369,13 @@ TEST (FeatureGraph, FromKeypointsSkipsInvalidKeypoints)
     EXPECT_EQ (node.position, keypoints[i].getVector3fMap ());
     EXPECT_NEAR ((node.normal - Eigen::Vector3f::UnitZ ()).norm (), 0.0f, 1e-6f);
     EXPECT_FLOAT_EQ (node.scale, keypoints[i].scale);
-    ASSERT_EQ (node.descriptor.size (), 32u);
+    ASSERT_EQ (node.descriptor.size (), static_cast<std::size_t> (pcl_symmetry::RingCurvatureSignature56::descriptorSize ()));
     if (i == 5) {
       EXPECT_FALSE (node.hasDescriptor ());
       continue;
     }
     EXPECT_TRUE (node.hasDescriptor ());
-    for (int b = 0; b < 32; ++b)
+    for (int b = 0; b < pcl_symmetry::RingCurvatureSignature56::descriptorSize (); ++b)
       EXPECT_EQ (node.descriptor[b], static_cast<float> (i * 100 + b));
   }
   expectConsistent (graph);
@@ -417,7 +417,7 @@ TEST (FeatureGraph, FromKeypointsWithFpfh)
 TEST (FeatureGraph, FromKeypointsRejectsMismatchedSizesAndBadK)
 {
   pcl::PointCloud<pcl_symmetry::PointKeypoint> keypoints;
-  pcl::PointCloud<pcl_symmetry::RingCurvatureSignature32> descriptors;
+  pcl::PointCloud<pcl_symmetry::RingCurvatureSignature56> descriptors;
   for (int i = 0; i < 5; ++i)
     keypoints.push_back (makeKeypoint (float (i), 0.0f, 0.0f, 0.1f));
   descriptors.resize (4);

@@ -44,24 +44,32 @@ struct EIGEN_ALIGN16 PointKeypoint
   PCL_MAKE_ALIGNED_OPERATOR_NEW
 };
 
-/** Rings and curvature bins of RingCurvatureSignature32. */
-constexpr int kRingCurvatureRings = 4;
-constexpr int kRingCurvatureBins = 8;
+/** Rings of RingCurvatureSignature56 (equal-area rings inside N(k)). */
+constexpr int kRingCurvatureRings = 2;
+/** Bins per principal curvature axis of RingCurvatureSignature56. */
+constexpr int kRingCurvatureBins = 7;
+/** Cells of one ring's joint histogram over (kappa_max bin i, kappa_min bin j), i >= j. */
+constexpr int kRingCurvatureCells = kRingCurvatureBins * (kRingCurvatureBins + 1) / 2;
 
 /** \brief The ring curvature histogram of a keypoint (Bokeloh et al. 2008, as used in the
-  * thesis ch. 2.3.1): for each of kRingCurvatureRings concentric rings inside N(k), a
-  * normalised histogram of surface curvature in kRingCurvatureBins bins; ring r, bin b is
-  * histogram[r * kRingCurvatureBins + b]. NaN where it could not be computed. */
-struct RingCurvatureSignature32
+  * thesis ch. 2.3.1), the output of RingCurvatureHistogram: for each of kRingCurvatureRings
+  * concentric rings inside N(k), the joint histogram of the two principal curvatures of the
+  * surface points in the ring, over kRingCurvatureBins x kRingCurvatureBins bins of which the
+  * kRingCurvatureCells with kappa_max bin i >= kappa_min bin j are stored, each as the square
+  * root of its share of the ring (so that L2 between descriptors is a Hellinger distance).
+  * Ring r, cell (i, j) is histogram[r * kRingCurvatureCells + i (i + 1) / 2 + j]
+  * (ringCurvatureCellIndex()). NaN where it could not be computed. The definition:
+  * docs/ring_curvature_histogram.md. */
+struct RingCurvatureSignature56
 {
-  float histogram[kRingCurvatureRings * kRingCurvatureBins];
-  static_assert (kRingCurvatureRings * kRingCurvatureBins == 32,
+  float histogram[kRingCurvatureRings * kRingCurvatureCells];
+  static_assert (kRingCurvatureRings * kRingCurvatureCells == 56,
                  "the registration below spells out the size");
 
   static constexpr int
   descriptorSize ()
   {
-    return kRingCurvatureRings * kRingCurvatureBins;
+    return kRingCurvatureRings * kRingCurvatureCells;
   }
 };
 
@@ -70,7 +78,7 @@ operator<< (std::ostream& os, const SlippageSignature& p);
 PCL_SYMMETRY_EXPORT std::ostream&
 operator<< (std::ostream& os, const PointKeypoint& p);
 PCL_SYMMETRY_EXPORT std::ostream&
-operator<< (std::ostream& os, const RingCurvatureSignature32& p);
+operator<< (std::ostream& os, const RingCurvatureSignature56& p);
 
 } // namespace pcl_symmetry
 
@@ -86,14 +94,16 @@ POINT_CLOUD_REGISTER_POINT_STRUCT (pcl_symmetry::PointKeypoint,
   (float, scale, scale)
   (float, measure, measure))
 
-POINT_CLOUD_REGISTER_POINT_STRUCT (pcl_symmetry::RingCurvatureSignature32,
-  (float[32], histogram, histogram))
+POINT_CLOUD_REGISTER_POINT_STRUCT (pcl_symmetry::RingCurvatureSignature56,
+  (float[56], histogram, histogram))
+
 // clang-format on
 
 namespace pcl {
-/** Descriptor kd-trees (pcl::KdTreeFLANN<RingCurvatureSignature32>) search all 32 bins. */
+/** Descriptor kd-trees (pcl::KdTreeFLANN<RingCurvatureSignature56>) search all 56 values, by
+  * L2: a monotone function of ringCurvatureDistance(). */
 template <>
-class DefaultPointRepresentation<pcl_symmetry::RingCurvatureSignature32>
-: public DefaultFeatureRepresentation<pcl_symmetry::RingCurvatureSignature32>
+class DefaultPointRepresentation<pcl_symmetry::RingCurvatureSignature56>
+: public DefaultFeatureRepresentation<pcl_symmetry::RingCurvatureSignature56>
 {};
 } // namespace pcl

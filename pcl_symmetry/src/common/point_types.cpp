@@ -20,10 +20,10 @@ operator<< (std::ostream& os, const PointKeypoint& p)
 }
 
 std::ostream&
-operator<< (std::ostream& os, const RingCurvatureSignature32& p)
+operator<< (std::ostream& os, const RingCurvatureSignature56& p)
 {
   os << "(";
-  for (int i = 0; i < RingCurvatureSignature32::descriptorSize (); ++i)
+  for (int i = 0; i < RingCurvatureSignature56::descriptorSize (); ++i)
     os << (i ? ", " : "") << p.histogram[i];
   return os << ")";
 }

@@ -4,4 +4,4 @@
 #include "instantiation_types.h"
 
 PCL_SYMMETRY_FOR_EACH_POINT_AND_NORMAL_TYPE (PCL_SYMMETRY_INSTANTIATE_RingCurvatureHistogram,
-                                             pcl_symmetry::RingCurvatureSignature32)
+                                             pcl_symmetry::RingCurvatureSignature56)

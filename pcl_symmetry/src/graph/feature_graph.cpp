@@ -136,6 +136,6 @@ FeatureGraph::assign (std::vector<FeatureNode> nodes, std::vector<std::pair<int,
 } // namespace pcl_symmetry
 
 PCL_SYMMETRY_INSTANTIATE_FeatureGraphFromKeypoints (pcl_symmetry::PointKeypoint,
-                                                    pcl_symmetry::RingCurvatureSignature32)
+                                                    pcl_symmetry::RingCurvatureSignature56)
 PCL_SYMMETRY_INSTANTIATE_FeatureGraphFromKeypoints (pcl_symmetry::PointKeypoint, pcl::FPFHSignature33)
 PCL_SYMMETRY_INSTANTIATE_FeatureGraphFromKeypoints (pcl_symmetry::PointKeypoint, pcl::SHOT352)

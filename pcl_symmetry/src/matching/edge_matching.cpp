@@ -229,11 +229,8 @@ buildContext (const FeatureGraph& graph, const Tolerances& tolerances,
   }
 
   std::vector<Eigen::Vector3f> positions (n);
-  context.max_scale = 0.0f;
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = 0; i < n; ++i)
     positions[i] = graph.node (i).position;
-    context.max_scale = std::max (context.max_scale, graph.node (i).scale);
-  }
   context.positions.reset (new PointKdTree (std::move (positions)));
   context.edge_index.reset (new EdgeIndex (graph, context.has_descriptor, context.tolerances));
 

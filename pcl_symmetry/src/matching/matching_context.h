@@ -66,8 +66,6 @@ struct Context
   std::vector<std::vector<int>> incident_edges;
   /** Ordered (edge, matching edge) pairs found by the initialisation. */
   std::size_t candidate_pairs = 0;
-  /** Largest node scale (metres), for radius searches. */
-  float max_scale = 0.0f;
 };
 
 /** A match of an edge (a, b) of the urshape onto (a2, b2). */

@@ -1,7 +1,8 @@
 #pragma once
 
 /** \file ring_curvature_binning.h  The per-neighbour part of the ring curvature descriptor:
-  * the curvature sample of one neighbour and its soft binning into rings and bins. See
+  * the principal curvatures of one surface point, fitted from its normal and its neighbours'
+  * normals, and their soft binning into rings and joint histogram cells. See
   * docs/ring_curvature_histogram.md for the definition. */
 
 #include <pcl_symmetry/exports.h>
@@ -13,35 +14,59 @@
 
 namespace pcl_symmetry {
 
-/** Neighbours closer to the keypoint than kRingCurvatureInnerRadius * eps are ignored: their
-  * curvature estimate divides by a tiny distance and is dominated by normal noise. */
-constexpr float kRingCurvatureInnerRadius = 0.1f;
+/** ShapeOperatorFit flips a neighbour normal n_i when n_i . n < kRingCurvatureFlipCosine (more
+  * than 120 degrees from n): an orientation flip of the normal estimator, not geometry. Not 0:
+  * at a sharp edge the two sides' normals are orthogonal, and the sign of their dot product
+  * would be decided by rounding. */
+constexpr float kRingCurvatureFlipCosine = -0.5f;
 
-/** The keypoint normal n_k is the mean of the normals within kRingCurvatureNormalRadius * eps
-  * of the keypoint (each flipped to agree with the nearest one): a single point's normal is
-  * unstable at the corner-like points keypoints sit on, and under resampling. Measured with
-  * bench_feature_quality (seed 1): matching precision 15% -> 36% on NUIST building 1, 42% -> 47%
-  * on the 250k facade. */
-constexpr float kRingCurvatureNormalRadius = 0.3f;
-
-/** \brief Radial normal curvature between a keypoint and one neighbour (1/metres):
-  *   kappa = (n_j - n_k) . (p_j - p_k) / |p_j - p_k|^2.
-  * Exact for a sphere of radius R (kappa = 1/R with outward normals, -1/R inward), zero on a
-  * plane whatever p_k is, cos^2(theta) / R on a cylinder (theta: angle between the chord and
-  * the cross-section). Invariant under rotations, translations and reflections applied to
-  * points and normals alike; changes sign when every normal is flipped.
-  * \param[in] p_k keypoint position (metres)
-  * \param[in] n_k keypoint unit normal
-  * \param[in] p_j neighbour position (metres), p_j != p_k
-  * \param[in] n_j neighbour unit normal, oriented consistently with n_k
-  * \return kappa (1/metres); not finite when p_j == p_k. */
-inline float
-radialNormalCurvature (const Eigen::Vector3f& p_k, const Eigen::Vector3f& n_k,
-                       const Eigen::Vector3f& p_j, const Eigen::Vector3f& n_j)
+/** \brief Least-squares fit of the shape operator (Weingarten map) of a surface point from
+  * the normals of its neighbours: the symmetric 2x2 matrix S that best maps tangential
+  * offsets to tangential normal changes, (n_i - n) = S (p_i - p) in the tangent plane of n,
+  * each neighbour weighted by 1 / |tangential offset|^2 (so every direction counts once,
+  * whatever its distance). The eigenvalues of S are the principal curvatures.
+  *
+  * Sign: positive where the surface bends away from its normal (a sphere with outward normals
+  * has kappa = +1/R in every direction, with inward normals -1/R); a plane gives 0, a cylinder
+  * of radius R (outward) 1/R and 0. Exact for spheres, cylinders and planes with exact normals.
+  * Invariant under rotations, translations and reflections applied to points and normals
+  * alike (the eigenvalues do not depend on the tangent frame's handedness). */
+class PCL_SYMMETRY_EXPORT ShapeOperatorFit
 {
-  const Eigen::Vector3f d = p_j - p_k;
-  return (n_j - n_k).dot (d) / d.squaredNorm ();
-}
+public:
+  /** \param[in] normal the unit normal n of the point whose curvatures are fitted. */
+  explicit ShapeOperatorFit (const Eigen::Vector3f& normal);
+
+  /** Add one neighbour.
+    * \param[in] offset p_i - p (metres)
+    * \param[in] neighbour_normal n_i, unit, oriented consistently with n; flipped first when
+    *            n_i . n < kRingCurvatureFlipCosine
+    * \return false, and nothing added, when the offset has no tangential part or a value is
+    *         not finite. */
+  bool
+  add (const Eigen::Vector3f& offset, const Eigen::Vector3f& neighbour_normal);
+
+  /** Number of neighbours added. */
+  int
+  count () const
+  {
+    return count_;
+  }
+
+  /** \brief Solve for the principal curvatures (1/metres), kappa_max >= kappa_min.
+    * \return false when the fit is degenerate (fewer than 2 neighbours, or all of them on one
+    *         line through p): then the outputs are left unchanged. */
+  bool
+  solve (float& kappa_max, float& kappa_min) const;
+
+private:
+  Eigen::Vector3f normal_;
+  Eigen::Vector3f e1_, e2_;
+  /** Normal equations for (S_11, S_12, S_22). */
+  Eigen::Matrix3f lhs_ = Eigen::Matrix3f::Zero ();
+  Eigen::Vector3f rhs_ = Eigen::Vector3f::Zero ();
+  int count_ = 0;
+};
 
 /** \brief The histogram coordinate of a dimensionless curvature c = kappa * eps:
   * t = (2 / pi) atan (c), in (-1, 1). Flat is 0; c = +-1 (a sphere of radius eps) is +-0.5;
@@ -49,26 +74,37 @@ radialNormalCurvature (const Eigen::Vector3f& p_k, const Eigen::Vector3f& n_k,
 PCL_SYMMETRY_EXPORT float
 ringCurvatureCoordinate (float c);
 
+/** \brief Index of ring \a ring, cell (kappa_max bin \a i, kappa_min bin \a j), i >= j, in
+  * RingCurvatureSignature56::histogram: ring * kRingCurvatureCells + i (i + 1) / 2 + j. */
+constexpr int
+ringCurvatureCellIndex (int ring, int i, int j)
+{
+  return ring * kRingCurvatureCells + i * (i + 1) / 2 + j;
+}
+
 /** \brief Accumulates the samples of one keypoint neighbourhood and turns them into a
-  * RingCurvatureSignature32.
+  * RingCurvatureSignature56.
   *
   * A sample is a neighbour at relative squared distance u = |p_j - p_k|^2 / eps^2 with
-  * dimensionless curvature c = kappa * eps. Its ring is floor(u * kRingCurvatureRings)
-  * (equal-area rings: ring r holds eps * sqrt(r / R) <= |p_j - p_k| < eps * sqrt((r + 1) / R)).
-  * Its weight 1 is split linearly between the two bins whose centres enclose its coordinate
-  * t = ringCurvatureCoordinate (c) (bin b has centre -1 + (2 b + 1) / B); beyond the outer
-  * centres it goes to the end bin whole. finish() divides every ring by its number of samples,
-  * so each non-empty ring sums to 1 whatever the sampling density; an empty ring is all zeros.
-  */
+  * dimensionless principal curvatures c_max = kappa_max * eps >= c_min = kappa_min * eps.
+  * Ring coordinate: s = R u - 1/2 (ring r has its centre at s = r, so ring r's core is the
+  * equal-area annulus eps sqrt(r / R) <= |p_j - p_k| < eps sqrt((r + 1) / R)); the weight 1 is
+  * split linearly between the two rings around s, and goes whole to the first or last ring
+  * beyond their centres. Within a ring it is split bilinearly between the four cells around
+  * (t_max, t_min) = (ringCurvatureCoordinate (c_max), ringCurvatureCoordinate (c_min)), bin b
+  * of an axis having its centre at -1 + (2 b + 1) / B (beyond the outer centres the end bin
+  * takes it whole); a share landing in a cell with i < j (possible only next to the diagonal,
+  * kappa_max ~ kappa_min) goes to its mirror cell (j, i). finish() divides every ring by its
+  * total weight and stores square roots, so each non-empty ring has unit L2 norm whatever the
+  * sampling density; an empty ring is all zeros. */
 class PCL_SYMMETRY_EXPORT RingCurvatureAccumulator
 {
 public:
-  /** Add one sample; \a u in [0, 1] (slightly above 1 is clamped into the outer ring), \a c
-    * any finite value.
-    * \return false, and nothing added, when u < kRingCurvatureInnerRadius^2, u > 1.01 or
-    *         either value is not finite. */
+  /** Add one sample; \a u in [0, 1] (slightly above 1 is accepted into the outer ring),
+    * \a c_max >= \a c_min any finite values (swapped when not ordered).
+    * \return false, and nothing added, when u < 0, u > 1.01 or a value is not finite. */
   bool
-  add (float u, float c);
+  add (float u, float c_max, float c_min);
 
   /** Number of samples added since construction or reset(). */
   int
@@ -81,13 +117,14 @@ public:
   void
   reset ();
 
-  /** Write the normalised histograms into \a out (every bin is finite, in [0, 1]). */
+  /** Write the normalised histograms into \a out (every value finite, in [0, 1]; the squares
+    * of each non-empty ring sum to 1). */
   void
-  finish (RingCurvatureSignature32& out) const;
+  finish (RingCurvatureSignature56& out) const;
 
 private:
-  std::array<float, kRingCurvatureRings * kRingCurvatureBins> weights_{};
-  std::array<int, kRingCurvatureRings> ring_counts_{};
+  std::array<float, kRingCurvatureRings * kRingCurvatureCells> weights_{};
+  std::array<float, kRingCurvatureRings> ring_weights_{};
   int count_ = 0;
 };
 

@@ -1,56 +1,37 @@
 #pragma once
 
-/** \file ring_curvature_distance.h  Comparing ring curvature descriptors: the distance
-  * ringCurvatureDistance() and a point representation under which a kd-tree with the L1
-  * metric searches by exactly that distance. */
+/** \file ring_curvature_distance.h  Comparing ring curvature descriptors:
+  * ringCurvatureDistance(), and how a kd-tree searches by it. */
 
 #include <pcl_symmetry/exports.h>
 #include <pcl_symmetry/point_types.h>
 
-#include <pcl/point_representation.h>
-
 namespace pcl_symmetry {
 
-/** \brief Distance between two ring curvature descriptors: the earth mover's distance between
-  * the curvature histograms of each ring, averaged over the rings,
-  *   D(a, b) = 1 / (R (B - 1)) * sum_r sum_b | A_r(b) - B_r(b) |,
-  * where A_r(b) = sum_{b' <= b} a.histogram[r * B + b'] is ring r's cumulative histogram
-  * (R = kRingCurvatureRings, B = kRingCurvatureBins).
+/** \brief Distance between two ring curvature descriptors: the root mean square, over the
+  * rings, of the Hellinger distance between the rings' joint curvature histograms,
+  *   D(a, b) = sqrt (1 / (2 R) * sum_r sum_c (a_rc - b_rc)^2),
+  * where a_rc = histogram[r * kRingCurvatureCells + c] is the square root of cell c's share of
+  * ring r (R = kRingCurvatureRings).
   *
-  * For two non-empty rings the inner sum is the 1-D earth mover's distance in bins, so moving
-  * mass to the next bin costs little (tolerance to small curvature shifts) and to the far end
-  * the most. D is 0 for identical descriptors, symmetric, obeys the triangle inequality, and is
-  * at most 1 when no ring is empty. An empty ring (all zeros) counts as one whose mass lies
-  * beyond the last bin: against a non-empty ring it costs between 1 / (B - 1) and
-  * B / (B - 1), so D <= B / (B - 1) always.
-  * \return D >= 0, or +infinity when either descriptor has a non-finite bin (the NaN
+  * For one ring, 1/2 sum_c (sqrt p_c - sqrt q_c)^2 = 1 - sum_c sqrt (p_c q_c) is the squared
+  * Hellinger distance between the cell distributions p and q: 0 when they are equal, 1 when
+  * they share no cell. Soft binning spreads every sample over neighbouring cells, so a small
+  * curvature shift moves D only a little. D is a metric, 0 for identical descriptors, at most
+  * 1; an empty ring (all zeros) is at squared distance 1/2 from any non-empty ring.
+  *
+  * D is the L2 distance between the raw values divided by sqrt (2 R): the default point
+  * representation of pcl::KdTreeFLANN<RingCurvatureSignature56> (all values, L2) ranks
+  * neighbours exactly by D.
+  * \code
+  * pcl::KdTreeFLANN<pcl_symmetry::RingCurvatureSignature56> tree;
+  * tree.setInputCloud (descriptors);   // NaN descriptors are left out of the tree
+  * tree.nearestKSearch (query, 1, index, squared_l2);
+  * // ringCurvatureDistance (query, (*descriptors)[index[0]]) == sqrt (squared_l2 / (2 R))
+  * \endcode
+  * \return D in [0, 1], or +infinity when either descriptor has a non-finite value (the NaN
   *         descriptor of an invalid keypoint), so that invalid keypoints sort last. */
 PCL_SYMMETRY_EXPORT float
-ringCurvatureDistance (const RingCurvatureSignature32& a, const RingCurvatureSignature32& b);
-
-/** \brief A point representation of RingCurvatureSignature32 as its scaled cumulative
-  * histograms, A_r(b) / (R (B - 1)): with it, pcl::KdTreeFLANN<RingCurvatureSignature32,
-  * flann::L1<float>> finds nearest neighbours by exactly ringCurvatureDistance().
-  *
-  * \code
-  * pcl::KdTreeFLANN<pcl_symmetry::RingCurvatureSignature32, flann::L1<float>> tree;
-  * tree.setPointRepresentation (pcl::make_shared<pcl_symmetry::RingCurvatureCdfRepresentation> ());
-  * tree.setInputCloud (descriptors);   // NaN descriptors are left out of the tree
-  * tree.nearestKSearch (query, 1, index, distance);   // distance == ringCurvatureDistance
-  * \endcode
-  * (The default representation, the raw bins under L2, works too; it measures the same
-  * histograms without the bin-shift tolerance.) */
-class PCL_SYMMETRY_EXPORT RingCurvatureCdfRepresentation
-: public pcl::PointRepresentation<RingCurvatureSignature32>
-{
-public:
-  using Ptr = pcl::shared_ptr<RingCurvatureCdfRepresentation>;
-  using ConstPtr = pcl::shared_ptr<const RingCurvatureCdfRepresentation>;
-
-  RingCurvatureCdfRepresentation ();
-
-  void
-  copyToFloatArray (const RingCurvatureSignature32& p, float* out) const override;
-};
+ringCurvatureDistance (const RingCurvatureSignature56& a, const RingCurvatureSignature56& b);
 
 } // namespace pcl_symmetry

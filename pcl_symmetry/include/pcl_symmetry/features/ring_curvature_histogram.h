@@ -18,37 +18,41 @@
 namespace pcl_symmetry {
 
 /** \brief RingCurvatureHistogram describes keypoints by the curvature of the surface around
-  * them, in kRingCurvatureRings concentric rings of kRingCurvatureBins bins each
-  * (RingCurvatureSignature32). The definition, in docs/ring_curvature_histogram.md:
+  * them: for each of kRingCurvatureRings concentric rings, the joint histogram of the two
+  * principal curvatures of the surface points in the ring (RingCurvatureSignature56). The
+  * definition, in docs/ring_curvature_histogram.md:
   *
   *  - N(k): the surface points with a finite normal within eps(k) of the keypoint k
-  *    (eps(k) from setScales(), else the radius of setRadiusSearch()), minus those closer
-  *    than kRingCurvatureInnerRadius * eps(k);
-  *  - every p_j in N(k) contributes the dimensionless radial normal curvature
-  *    c_j = eps(k) * (n_j - n_k) . (p_j - p_k) / |p_j - p_k|^2 (radialNormalCurvature()),
-  *    where n_k is the mean normal of the surface points within
-  *    kRingCurvatureNormalRadius * eps(k) of k (flipped to agree with the nearest one). c is eps / R on a sphere of radius R, 0 on a plane, between 0 and
-  *    eps / R on a cylinder, large at edges and corners; positive where the surface bends
-  *    away from its normal (convex, for outward normals);
-  *  - equal-area rings by 3-D distance, ring r: eps sqrt(r / R) <= |p_j - p_k| <
-  *    eps sqrt((r + 1) / R);
-  *  - bins over t = (2 / pi) atan (c) in (-1, 1), each sample split linearly between the two
-  *    nearest bin centres (RingCurvatureAccumulator);
-  *  - every ring divided by its number of samples (sums to 1; all zeros when empty), so the
-  *    sampling density does not matter.
+  *    (eps(k) from setScales(), else the radius of setRadiusSearch());
+  *  - every p_j in N(k) contributes its principal curvatures kappa_max >= kappa_min, fitted
+  *    from the normals of its getCurvatureNeighbors() nearest surface points
+  *    (ShapeOperatorFit), made dimensionless as c = eps(k) * kappa. They depend neither on the
+  *    keypoint nor on its normal; positive where the surface bends away from its normal
+  *    (convex, for outward normals): a plane gives (0, 0), a sphere of radius R
+  *    (eps / R, eps / R), a cylinder (eps / R, 0), a saddle opposite signs;
+  *  - two equal-area rings by 3-D distance (edges eps sqrt (1/2) and eps), each sample split
+  *    linearly between the two by its squared distance;
+  *  - in each ring, a joint histogram over (t_max, t_min), t = (2 / pi) atan (c), 7 x 7 bins
+  *    of which the 28 with bin(kappa_max) >= bin(kappa_min) are stored, each sample split
+  *    bilinearly between the four nearest cells (RingCurvatureAccumulator);
+  *  - every ring divided by its total weight and stored as square roots, so the sampling
+  *    density does not matter and L2 between descriptors is a Hellinger distance
+  *    (ringCurvatureDistance()); an empty ring is all zeros.
   *
-  * Rigid motions and reflections preserve distances and dot products, hence the descriptor;
-  * it needs normals oriented consistently over each neighbourhood (all outward, or all toward
-  * the scanner) and changes (curvature sign) when all of them are flipped. The curvature field
-  * of PointNT is not used, so pcl::Normal from any estimator, or true normals, will do.
+  * Rigid motions and reflections preserve distances and principal curvatures, hence the
+  * descriptor; it needs normals oriented consistently over each neighbourhood (all outward,
+  * or all toward the scanner) and changes (curvature sign) when all of them are flipped. The
+  * curvature field of PointNT is not used, so pcl::Normal from any estimator, or true normals,
+  * will do.
   *
   * Output: one descriptor per query index, in index order. A query that is not finite, or
-  * whose N(k) has fewer than getMinNeighbors() points, gets an all-NaN histogram and the
-  * output is_dense = false. Compare descriptors with ringCurvatureDistance(); search them with
-  * pcl::KdTreeFLANN<RingCurvatureSignature32> (raw bins, L2) or with
-  * RingCurvatureCdfRepresentation and flann::L1 (exactly ringCurvatureDistance()).
-  * Cost: one radius search plus O(|N(k)|) per keypoint; parallel with OpenMP, the same result
-  * bit for bit at any thread count.
+  * whose N(k) has fewer than getMinNeighbors() points with a curvature, gets an all-NaN
+  * histogram and the output is_dense = false. Compare descriptors with
+  * ringCurvatureDistance(); search them with pcl::KdTreeFLANN<RingCurvatureSignature56> (the
+  * default representation ranks by exactly that distance).
+  * Cost: per keypoint, one radius search plus one k-nearest search (k =
+  * getCurvatureNeighbors()) and a 3x3 solve per point of N(k); parallel with OpenMP, the same
+  * result bit for bit at any thread count.
   *
   * \code
   * pcl_symmetry::RingCurvatureHistogram<pcl::PointNormal, pcl::PointNormal> rch;
@@ -56,7 +60,7 @@ namespace pcl_symmetry {
   * rch.setInputNormals (cloud);                // its normals (here in the same cloud)
   * rch.setIndices (keypoint_indices);          // describe the keypoints only
   * rch.setScales (keypoint_scales);            // eps(k) per index, metres (or setRadiusSearch)
-  * pcl::PointCloud<pcl_symmetry::RingCurvatureSignature32> descriptors;
+  * pcl::PointCloud<pcl_symmetry::RingCurvatureSignature56> descriptors;
   * rch.compute (descriptors);                  // descriptors[i] describes keypoint_indices[i]
   * float d = pcl_symmetry::ringCurvatureDistance (descriptors[0], descriptors[1]);
   * \endcode
@@ -66,7 +70,7 @@ namespace pcl_symmetry {
   * search radius), a k-nearest search set (setKSearch), as many scales as indices not given,
   * an index out of range.
   */
-template <typename PointInT, typename PointNT, typename PointOutT = RingCurvatureSignature32>
+template <typename PointInT, typename PointNT, typename PointOutT = RingCurvatureSignature56>
 class RingCurvatureHistogram : public pcl::FeatureFromNormals<PointInT, PointNT, PointOutT>
 {
 public:
@@ -75,8 +79,8 @@ public:
   using PointCloudOut = typename pcl::Feature<PointInT, PointOutT>::PointCloudOut;
   using PointCloudIn = typename pcl::Feature<PointInT, PointOutT>::PointCloudIn;
 
-  /** Defaults: no per-query scales (the search radius is used), min neighbours 10, threads 0
-    * (OpenMP's default). */
+  /** Defaults: no per-query scales (the search radius is used), min neighbours 10, curvature
+    * neighbours 20, threads 0 (OpenMP's default). */
   RingCurvatureHistogram ();
 
   /** \brief Per-query scales eps(k_i) in metres, one per index in indices_ order (or per input
@@ -99,7 +103,7 @@ public:
     return scales_;
   }
 
-  /** \brief Minimum number of samples in N(k) (see the class doc) for a valid descriptor;
+  /** \brief Minimum number of samples (points of N(k) with a curvature) for a valid descriptor;
     * fewer give a NaN descriptor. Default 10.
     * \throws ParameterError when \a n < 3. */
   void
@@ -110,6 +114,20 @@ public:
   getMinNeighbors () const
   {
     return min_neighbors_;
+  }
+
+  /** \brief Number of nearest surface points each point's principal curvatures are fitted
+    * from (ShapeOperatorFit). Default 20, the k of a usual normal estimation: the curvature
+    * is then measured at the scale the normals were. Larger: smoother, slower.
+    * \throws ParameterError when \a k < 3. */
+  void
+  setCurvatureNeighbors (int k);
+
+  /** Number of nearest surface points of each curvature fit. */
+  int
+  getCurvatureNeighbors () const
+  {
+    return curvature_neighbors_;
   }
 
   /** \brief Number of OpenMP threads; 0 (default) uses OpenMP's default
@@ -150,6 +168,7 @@ protected:
 private:
   std::vector<float> scales_;
   int min_neighbors_ = 10;
+  int curvature_neighbors_ = 20;
   unsigned int threads_ = 0;
 
 public:

@@ -91,7 +91,7 @@ public:
 
   /** \brief Nodes from a keypoint cloud (x y z, normal_x.., scale: pcl_symmetry::PointKeypoint)
     * and one descriptor per keypoint (any registered PCL feature type with a point
-    * representation: RingCurvatureSignature32, FPFHSignature33, SHOT352, ...), then buildKnn.
+    * representation: RingCurvatureSignature56, FPFHSignature33, SHOT352, ...), then buildKnn.
     * Keypoints with a non-finite position or normal are skipped (their source_index is
     * absent from the graph); a NaN descriptor gives a node without descriptor.
     * \throws ParameterError when the two clouds differ in size or k < 1. */

@@ -59,6 +59,16 @@ RingCurvatureHistogram<PointInT, PointNT, PointOutT>::setMinNeighbors (int n)
 }
 
 template <typename PointInT, typename PointNT, typename PointOutT>
+void
+RingCurvatureHistogram<PointInT, PointNT, PointOutT>::setCurvatureNeighbors (int k)
+{
+  if (k < 3)
+    throw ParameterError ("RingCurvatureHistogram::setCurvatureNeighbors: k = " +
+                          std::to_string (k) + " must be >= 3");
+  curvature_neighbors_ = k;
+}
+
+template <typename PointInT, typename PointNT, typename PointOutT>
 bool
 RingCurvatureHistogram<PointInT, PointNT, PointOutT>::initCompute ()
 {
@@ -146,13 +156,13 @@ RingCurvatureHistogram<PointInT, PointNT, PointOutT>::computeFeature (PointCloud
 
 #pragma omp parallel num_threads(threads) reduction(&& : all_valid)
   {
-    pcl::Indices neighbours;
-    std::vector<float> squared_distances;
+    pcl::Indices neighbours, curvature_neighbours;
+    std::vector<float> squared_distances, curvature_squared_distances;
     RingCurvatureAccumulator accumulator;
 
     // Every query is independent and writes only its own output: the result does not depend
     // on the schedule or the thread count.
-#pragma omp for schedule(dynamic, 16)
+#pragma omp for schedule(dynamic, 4)
     for (std::ptrdiff_t q = 0; q < num_queries; ++q) {
       float* const histogram = output[q].histogram;
       const PointInT& query = (*input_)[(*indices_)[q]];
@@ -162,62 +172,44 @@ RingCurvatureHistogram<PointInT, PointNT, PointOutT>::computeFeature (PointCloud
       if (valid)
         valid = tree_->radiusSearch (query, eps, neighbours, squared_distances) > 0;
 
-      // n_k: the normal of the nearest neighbour with a finite normal.
-      int nearest = -1;
       if (valid) {
-        float nearest_distance = std::numeric_limits<float>::infinity ();
-        for (std::size_t j = 0; j < neighbours.size (); ++j)
-          if (squared_distances[j] < nearest_distance &&
-              pcl::isNormalFinite ((*normals_)[neighbours[j]])) {
-            nearest_distance = squared_distances[j];
-            nearest = static_cast<int> (j);
-          }
-        valid = nearest >= 0;
-      }
-
-      if (valid) {
-        const Eigen::Vector3f p_k = query.getVector3fMap ();
-        // n_k: the mean normal of the inner neighbourhood, each normal flipped to agree with
-        // the nearest one (see kRingCurvatureNormalRadius).
-        const Eigen::Vector3f n_nearest =
-            (*normals_)[neighbours[nearest]].getNormalVector3fMap ();
-        Eigen::Vector3f normal_sum = Eigen::Vector3f::Zero ();
-        const float normal_radius_squared =
-            kRingCurvatureNormalRadius * kRingCurvatureNormalRadius * eps * eps;
-        for (std::size_t j = 0; j < neighbours.size (); ++j) {
-          const PointNT& normal = (*normals_)[neighbours[j]];
-          if (squared_distances[j] > normal_radius_squared || !pcl::isNormalFinite (normal))
-            continue;
-          const Eigen::Vector3f n = normal.getNormalVector3fMap ();
-          normal_sum += n.dot (n_nearest) < 0.0f ? Eigen::Vector3f (-n) : n;
-        }
-        const Eigen::Vector3f n_k =
-            normal_sum.norm () > 1e-6f ? Eigen::Vector3f (normal_sum.normalized ()) : n_nearest;
         const float inverse_squared_eps = 1.0f / (eps * eps);
         accumulator.reset ();
         for (std::size_t j = 0; j < neighbours.size (); ++j) {
-          const PointNT& normal = (*normals_)[neighbours[j]];
+          const auto index = neighbours[j];
+          const PointNT& normal = (*normals_)[index];
           if (!pcl::isNormalFinite (normal))
             continue;
-          const float u = squared_distances[j] * inverse_squared_eps;
-          if (u < kRingCurvatureInnerRadius * kRingCurvatureInnerRadius)
+          // The principal curvatures of p_j from its own nearest neighbours: they do not
+          // depend on the keypoint, its normal or eps.
+          const Eigen::Vector3f p_j = (*surface_)[index].getVector3fMap ();
+          ShapeOperatorFit fit (normal.getNormalVector3fMap ());
+          if (tree_->nearestKSearch ((*surface_)[index], curvature_neighbors_ + 1,
+                                     curvature_neighbours, curvature_squared_distances) <= 0)
             continue;
-          const float c =
-              eps * radialNormalCurvature (p_k, n_k, (*surface_)[neighbours[j]].getVector3fMap (),
-                                           normal.getNormalVector3fMap ());
-          accumulator.add (u, c);
+          for (const auto other : curvature_neighbours) {
+            const PointNT& other_normal = (*normals_)[other];
+            if (other == index || !pcl::isNormalFinite (other_normal))
+              continue;
+            fit.add ((*surface_)[other].getVector3fMap () - p_j,
+                     other_normal.getNormalVector3fMap ());
+          }
+          float kappa_max, kappa_min;
+          if (fit.solve (kappa_max, kappa_min))
+            accumulator.add (squared_distances[j] * inverse_squared_eps, eps * kappa_max,
+                             eps * kappa_min);
         }
         valid = accumulator.count () >= min_neighbors_;
       }
 
       if (valid) {
-        RingCurvatureSignature32 signature;
+        RingCurvatureSignature56 signature;
         accumulator.finish (signature);
-        for (int i = 0; i < RingCurvatureSignature32::descriptorSize (); ++i)
+        for (int i = 0; i < RingCurvatureSignature56::descriptorSize (); ++i)
           histogram[i] = signature.histogram[i];
       }
       else {
-        for (int i = 0; i < RingCurvatureSignature32::descriptorSize (); ++i)
+        for (int i = 0; i < RingCurvatureSignature56::descriptorSize (); ++i)
           histogram[i] = nan;
         all_valid = false;
       }
