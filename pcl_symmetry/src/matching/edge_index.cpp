@@ -107,6 +107,18 @@ EdgeIndex::key (int a, int b, bool mirrored, float* out) const
   }
 }
 
+bool
+EdgeIndex::inBox (std::size_t e, const float* query, float length_bound) const
+{
+  const float* entry = tree_->row (e);
+  if (std::abs (entry[0] - query[0]) > length_bound)
+    return false;
+  for (std::size_t c = 1; c < dimension_; ++c)
+    if (std::abs (entry[c] - query[c]) > 1.0f)
+      return false;
+  return true;
+}
+
 void
 EdgeIndex::candidates (int a, int b, bool mirrored, std::vector<std::pair<int, int>>& found) const
 {
@@ -122,10 +134,13 @@ EdgeIndex::candidates (int a, int b, bool mirrored, std::vector<std::pair<int, i
     key (a, b, pass == 1, query.data ());
     tree_->radiusSearch (query.data (), radius, matches);
     for (const VectorKdTree::Match& match : matches)
-      found.push_back (entries_[match.first]);
+      if (inBox (match.first, query.data (), scale))
+        found.push_back (entries_[match.first]);
   }
-  std::sort (found.begin (), found.end ());
-  found.erase (std::unique (found.begin (), found.end ()), found.end ());
+  if (mirrored) { // both passes may find an edge
+    std::sort (found.begin (), found.end ());
+    found.erase (std::unique (found.begin (), found.end ()), found.end ());
+  }
 }
 
 void
@@ -135,14 +150,19 @@ EdgeIndex::nearest (int a, int b, bool mirrored, std::size_t k,
   found.clear ();
   std::vector<float> query (dimension_);
   thread_local std::vector<VectorKdTree::Match> matches;
+  const float scale = 0.5f * (graph_.node (static_cast<std::size_t> (a)).scale +
+                              graph_.node (static_cast<std::size_t> (b)).scale) / median_scale_;
   for (int pass = 0; pass < (mirrored ? 2 : 1); ++pass) {
     key (a, b, pass == 1, query.data ());
     tree_->nearestKSearch (query.data (), k, matches);
     for (const VectorKdTree::Match& match : matches)
-      found.push_back (entries_[match.first]);
+      if (inBox (match.first, query.data (), scale))
+        found.push_back (entries_[match.first]);
   }
-  std::sort (found.begin (), found.end ());
-  found.erase (std::unique (found.begin (), found.end ()), found.end ());
+  if (mirrored) { // both passes may find an edge
+    std::sort (found.begin (), found.end ());
+    found.erase (std::unique (found.begin (), found.end ()), found.end ());
+  }
 }
 
 } // namespace matching_detail

@@ -30,18 +30,24 @@ public:
   ~EdgeIndex ();
 
   /** Directed edges (a2, b2) whose key is near that of (a, b), i.e. the superset of the edges
-    * dist_G may accept; with \a mirrored also those near its mirror image. Sorted, unique. */
+    * dist_G may accept; with \a mirrored also those near its mirror image. Unique, in a
+    * deterministic order (sorted when \a mirrored). */
   void
   candidates (int a, int b, bool mirrored, std::vector<std::pair<int, int>>& found) const;
 
   /** The \a k directed edges with the nearest keys (and k near the mirror image with
-    * \a mirrored), as candidates; sorted, unique. */
+    * \a mirrored), as candidates; unique, in a deterministic order. */
   void
   nearest (int a, int b, bool mirrored, std::size_t k, std::vector<std::pair<int, int>>& found) const;
 
 private:
   void
   key (int a, int b, bool mirrored, float* out) const;
+  /** Whether entry e's key lies in the box of per-component bounds around \a query (length
+    * bound \a length_bound, every other component 1): the ball search's candidates, filtered
+    * by the tighter box. */
+  bool
+  inBox (std::size_t e, const float* query, float length_bound) const;
 
   const FeatureGraph& graph_;
   std::size_t dimension_ = 0;

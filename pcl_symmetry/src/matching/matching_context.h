@@ -134,8 +134,8 @@ private:
 
 /** Every match of the edge (a, b) onto a graph edge (a2, b2) (a -> a2, b -> b2) sharing no
   * node with it and, when \a occupancy is given, with a2 and b2 free; with \a limit > 0 only
-  * among the 2 limit + 2 edges of nearest key, and at most \a limit. Mirror-ambiguous fits give both transforms. Appended to \a matches in
-  * increasing (a2, b2) order (deterministic). */
+  * among the 2 limit + 2 edges of nearest key, and at most \a limit. Mirror-ambiguous fits give
+  * both transforms. Appended to \a matches in the edge index's order (deterministic). */
 void
 findEdgeMatches (const Context& context, int a, int b, const Occupancy* occupancy,
                  std::vector<EdgeMatch>& matches, std::size_t limit = 0);

@@ -62,6 +62,12 @@ VectorKdTree::rows () const
   return impl_->data.size () / impl_->adaptor.dimension;
 }
 
+const float*
+VectorKdTree::row (std::size_t i) const
+{
+  return impl_->data.data () + i * impl_->adaptor.dimension;
+}
+
 void
 VectorKdTree::nearestKSearch (const float* query, std::size_t k, std::vector<Match>& found) const
 {
@@ -88,7 +94,6 @@ VectorKdTree::radiusSearch (const float* query, float radius, std::vector<Match>
     return;
   nanoflann::RadiusResultSet<float, std::uint32_t> result (radius * radius, found);
   impl_->tree->findNeighbors (result, query, nanoflann::SearchParams (32, 0.0f, false));
-  std::sort (found.begin (), found.end ());
 }
 
 } // namespace matching_detail

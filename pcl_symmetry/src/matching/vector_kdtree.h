@@ -27,11 +27,15 @@ public:
   std::size_t
   rows () const;
 
+  /** Row i (dimension floats). */
+  const float*
+  row (std::size_t i) const;
+
   /** The k nearest rows of \a query (dimension floats), nearest first, ties by index. */
   void
   nearestKSearch (const float* query, std::size_t k, std::vector<Match>& found) const;
 
-  /** All rows within \a radius of \a query, in increasing row order. */
+  /** All rows within \a radius of \a query, in the tree's traversal order (deterministic). */
   void
   radiusSearch (const float* query, float radius, std::vector<Match>& found) const;
 
