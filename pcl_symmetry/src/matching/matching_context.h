@@ -42,7 +42,7 @@ struct GrowthSettings
   double feature_support = 0.5;
   int instance_search_edges = 8;
   /** Seed candidates: each feature's this many shortest edges (0 = every edge). */
-  int seed_edges_per_feature = 2;
+  int seed_edges_per_feature = 1;
 };
 
 /** The shared, read-only state. Built once by buildContext (). */

@@ -51,7 +51,7 @@ VectorKdTree::VectorKdTree (std::vector<float> data, std::size_t dimension) : im
   impl_->adaptor.dimension = std::max<std::size_t> (dimension, 1);
   if (!impl_->data.empty ())
     impl_->tree.reset (new Tree (static_cast<int> (impl_->adaptor.dimension), impl_->adaptor,
-                                 nanoflann::KDTreeSingleIndexAdaptorParams (16)));
+                                 nanoflann::KDTreeSingleIndexAdaptorParams (48)));
 }
 
 VectorKdTree::~VectorKdTree () = default;

@@ -298,7 +298,7 @@ private:
   double feature_support_ = 0.5;
   int instance_search_edges_ = 8;
   int max_seed_failures_ = 50;
-  int seed_edges_per_feature_ = 2;
+  int seed_edges_per_feature_ = 1;
   DescriptorDistance descriptor_distance_;
   CandidateVerifier verifier_;
   ProgressCallback progress_;
