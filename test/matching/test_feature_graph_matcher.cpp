@@ -400,6 +400,29 @@ TEST_F (FeatureGraphMatcherTest, TranslatedCopies)
   }
 }
 
+TEST_F (FeatureGraphMatcherTest, EverySeedEdgeAsTheThesisFindsTheSameCopies)
+{
+  // setSeedEdgesPerFeature (0): every edge is a seed candidate (thesis ch. 2.4.5), not only
+  // each feature's shortest one; the answer on complete copies must not change.
+  ConstellationOptions options;
+  options.seed = 3;
+  const ConstellationScene scene = buildConstellationScene (translatedCopies (), options);
+  const auto graph = makeGraph (scene, 12);
+  FeatureGraphMatcher matcher;
+  matcher.setSeedEdgesPerFeature (0);
+  const MatchRun run = runMatcher (matcher, graph);
+  SCOPED_TRACE (describe (scene, *graph, run.result));
+  ASSERT_TRUE (run.ok);
+  expectWellFormed (run.result, *graph, matcher);
+  ASSERT_EQ (run.result.sets.size (), 1u);
+  const MatchedSet& set = run.result.sets.front ();
+  ASSERT_EQ (set.instances.size (), 4u);
+  for (const MatchedInstance& instance : set.instances)
+    EXPECT_EQ (instance.num_matched, 12u);
+  expectSetMatchesTruth (scene, *graph, set, 2.0, 0.01, 1.0, 1.0);
+  EXPECT_EQ (copiesOf (scene, *graph, set), (std::set<int>{0, 1, 2, 3}));
+}
+
 TEST_F (FeatureGraphMatcherTest, CopiesUnderArbitraryRotations)
 {
   for (const std::uint32_t seed : {5u, 6u}) {
@@ -896,6 +919,7 @@ TEST_F (FeatureGraphMatcherTest, BadParametersThrow)
   EXPECT_THROW (matcher.setFeatureSupport (0.0), ParameterError);
   EXPECT_THROW (matcher.setFeatureSupport (1.01), ParameterError);
   EXPECT_THROW (matcher.setInstanceSearchEdges (-1), ParameterError);
+  EXPECT_THROW (matcher.setSeedEdgesPerFeature (-1), ParameterError);
 
   // A rejected value leaves the defaults, as documented.
   EXPECT_EQ (matcher.getEpsilon (), 1.0);
@@ -908,6 +932,7 @@ TEST_F (FeatureGraphMatcherTest, BadParametersThrow)
   EXPECT_EQ (matcher.getMinFeatures (), 4);
   EXPECT_EQ (matcher.getFeatureSupport (), 0.5);
   EXPECT_EQ (matcher.getInstanceSearchEdges (), 8);
+  EXPECT_EQ (matcher.getSeedEdgesPerFeature (), 1);
   EXPECT_EQ (matcher.getMaxSeedFailures (), 50);
   EXPECT_EQ (matcher.getSeed (), 1u);
   EXPECT_FALSE (matcher.getAllowReflections ());
@@ -921,6 +946,7 @@ TEST_F (FeatureGraphMatcherTest, BadParametersThrow)
   EXPECT_NO_THROW (matcher.setMinFeatures (2));
   EXPECT_NO_THROW (matcher.setFeatureSupport (1.0));
   EXPECT_NO_THROW (matcher.setInstanceSearchEdges (0));
+  EXPECT_NO_THROW (matcher.setSeedEdgesPerFeature (0));
   EXPECT_NO_THROW (matcher.setEpsilon (0.5));
   EXPECT_EQ (matcher.getNormalTolerance (), 180.0);
   EXPECT_EQ (matcher.getFeatureSupport (), 1.0);

@@ -29,7 +29,7 @@ namespace pcl_symmetry {
   * 1. initialisation (once for all iterations): all pairs of edges whose end features and
   *    lengths match; each edge's importance = sum over its matches of (epsilon - dist_G)
   *    (over at most 16 matches: more frequent edges are equally important), for the seed
-  *    candidates (each feature's two shortest edges by default, setSeedEdgesPerFeature);
+  *    candidates (each feature's shortest edge by default, setSeedEdgesPerFeature);
   * 2. a seed edge drawn by importance sampling among edges of unused features;
   * 3. instance expansion: every disjoint match of the seed edge (found through an index of all
   *    edges by rigid invariants and projected descriptors), each checked by the verifier if
@@ -218,7 +218,7 @@ public:
     return instance_search_edges_;
   }
 
-  /** Seed candidates: each feature's this many shortest edges (default 2; 0 = every edge, as
+  /** Seed candidates: each feature's this many shortest edges (default 1; 0 = every edge, as
     * the thesis: slower on large graphs, where most edges join features of different
     * instances and make poor seeds anyway). */
   void
