@@ -135,13 +135,18 @@ tile (const std::vector<SceneFeatures>& scenes, std::size_t wanted, std::uint32_
   const SceneFeatures& first = scenes.front ();
   if (alone)
     wanted = first.keypoints.size ();
-  const std::size_t per_tile = std::max<std::size_t> (first.keypoints.size (), 1);
+  std::size_t smallest = first.keypoints.size ();
+  for (const SceneFeatures& scene : scenes)
+    smallest = std::min (smallest, scene.keypoints.size ());
+  if (smallest == 0)
+    return tiled; // a scene without keypoints: nothing to tile
+  const std::size_t per_tile = smallest;
   const std::size_t tiles = std::max<std::size_t> (1, (wanted + per_tile - 1) / per_tile);
   const int columns = static_cast<int> (std::ceil (std::sqrt (static_cast<double> (tiles))));
   std::mt19937 rng (seed);
   std::uniform_real_distribution<double> angle (-M_PI, M_PI);
   std::normal_distribution<double> gauss;
-  for (std::size_t t = 0; t < tiles && tiled.keypoints.size () < wanted; ++t) {
+  for (std::size_t t = 0; tiled.keypoints.size () < wanted; ++t) {
     const SceneFeatures& scene = scenes[t % scenes.size ()];
     tiled.variant.push_back (static_cast<int> (t % scenes.size ()));
     Eigen::Affine3d motion = Eigen::Affine3d::Identity ();
