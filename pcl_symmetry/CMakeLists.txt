@@ -1,6 +1,7 @@
 # The library: one shared target, pcl_symmetry::pcl_symmetry. Each module adds its sources
 # from src/<module>/CMakeLists.txt; the modules follow the pipeline:
-#   common -> io -> features -> graph -> matching -> segmentation, plus generation and evaluation.
+#   common -> io -> features -> graph -> matching -> segmentation -> detection (the whole
+#   pipeline), plus generation and evaluation.
 include(GNUInstallDirs)
 include(GenerateExportHeader)
 
@@ -35,6 +36,8 @@ add_subdirectory(src/io)
 add_subdirectory(src/features)
 add_subdirectory(src/graph)
 add_subdirectory(src/matching)
+add_subdirectory(src/segmentation)
+add_subdirectory(src/detection)
 add_subdirectory(src/generation)
 add_subdirectory(src/evaluation)
 

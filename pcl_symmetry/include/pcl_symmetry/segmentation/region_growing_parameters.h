@@ -1,0 +1,118 @@
+#pragma once
+
+/** \file region_growing_parameters.h  The parameters of SymmetricRegionGrowing (thesis ch. 2.5,
+  * 2.6) and what the growing derived from the data. A value of 0 means "derive from the data";
+  * the derived values are reported in GrowingStatistics. */
+
+#include <pcl_symmetry/exports.h>
+
+#include <cstddef>
+#include <string>
+
+namespace pcl_symmetry {
+
+/** How the regions are grown. */
+enum class GrowingMethod
+{
+  /** point_wise for clouds of at most RegionGrowingParameters::grid_threshold points, grid
+    * above. */
+  automatic,
+  /** Ch. 2.5: one decision per point, on an MLS projection of the point and of its images. */
+  point_wise,
+  /** Ch. 2.6: one decision per cell of a regular grid on the urshape, on planes fitted in
+    * spheres of radius r_comp = 2 x the cell diagonal. */
+  grid
+};
+
+/** "automatic", "point_wise", "grid". */
+PCL_SYMMETRY_EXPORT std::string
+toString (GrowingMethod method);
+
+/** The inverse of toString(GrowingMethod).
+  * \throws ParameterError naming the value when it is none of the three. */
+PCL_SYMMETRY_EXPORT GrowingMethod
+growingMethodFromString (const std::string& name);
+
+/** \brief Parameters of SymmetricRegionGrowing. Lengths are in the cloud's units (metres). */
+struct PCL_SYMMETRY_EXPORT RegionGrowingParameters
+{
+  GrowingMethod method = GrowingMethod::automatic;
+
+  /** Above this many (finite) points, GrowingMethod::automatic grows on the grid. Measured on
+    * the generated facade and relief at 100k points: point-wise growing takes 4-5x as long as
+    * grid growing for the same recall (test_symmetric_region_growing prints both). */
+  std::size_t grid_threshold = 50000;
+
+  /** Neighbours of the precomputed kNN graph of the data (ch. 2.5: typically 12). */
+  int neighbours = 12;
+
+  /** Distance tolerance: the largest distance between a point and the surface of another
+    * instance at its image. 0 = max (2 x spacing, 4 x noise). */
+  double distance_tolerance = 0.0;
+
+  /** Grid growing: largest angle between the planes fitted in two instances' comparison
+    * spheres (degrees, in (0, 90]). Ch. 2.6 uses 25 degrees. */
+  double normal_tolerance_deg = 25.0;
+
+  /** Point-wise growing: largest angle between the MLS normals of a point and of its image
+    * (degrees, in (0, 90]). Single-point normals vary more than sphere-plane normals near
+    * edges; on the generated facade 25 degrees stops growing at every window frame, 45 does
+    * not (test_symmetric_region_growing). */
+  double point_normal_tolerance_deg = 45.0;
+
+  /** Gaussian window sigma of the MLS projection (point-wise growing). 0 = 2 x spacing + 2 x
+    * noise. */
+  double mls_sigma = 0.0;
+
+  /** Grid cell edge (grid growing). 0 = 2 x spacing. r_comp is 2 x its diagonal. */
+  double cell_size = 0.0;
+
+  /** Share of the other instances that may disagree (a mismatch) and the point or cell is
+    * still accepted (ch. 2.6: 20 %), in [0, 1). */
+  double outlier_share = 0.2;
+
+  /** Share of the other instances that may have no data at the image (a hole: an occlusion
+    * shadow or acquisition hole) and the point or cell is still accepted, in [0, 1). At least
+    * one other instance must always agree. */
+  double hole_share = 0.5;
+
+  /** A comparison sphere (grid) or MLS neighbourhood (point-wise) with fewer points is a
+    * hole. */
+  int min_hole_points = 6;
+
+  /** Re-estimate every instance's transform with ICP once its region has grown (ch. 2.5,
+    * "Improving the accuracy"), then grow again with the refined transforms. */
+  bool refine_transforms = true;
+
+  /** ICP runs when an instance has at least this many points. */
+  std::size_t refine_min_points = 50;
+
+  /** Instances that end with fewer points are removed (the default 1 removes instances that
+    * did not grow at all); sets left with fewer than two instances are removed. 0 keeps
+    * everything. */
+  std::size_t min_instance_points = 1;
+};
+
+/** \brief What the growing derived and did (getStatistics ()). */
+struct PCL_SYMMETRY_EXPORT GrowingStatistics
+{
+  /** Median nearest-neighbour distance of the cloud (metres). */
+  double spacing = 0.0;
+  /** Noise estimate: median distance of a point to its neighbourhood's fitted plane. */
+  double noise = 0.0;
+  /** The values used (derived where the parameter was 0). */
+  double distance_tolerance = 0.0;
+  double mls_sigma = 0.0;
+  double cell_size = 0.0;
+  GrowingMethod method = GrowingMethod::automatic;
+  /** Points or cells accepted, rejected (mismatch or collision), and decided as holes. */
+  std::size_t accepted = 0;
+  std::size_t rejected = 0;
+  std::size_t holes = 0;
+  /** Points labelled with an instance. */
+  std::size_t points_covered = 0;
+  /** Growing passes run (2 with transform refinement). */
+  int passes = 0;
+};
+
+} // namespace pcl_symmetry

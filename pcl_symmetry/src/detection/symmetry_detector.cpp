@@ -1,0 +1,277 @@
+/** \file symmetry_detector.cpp  The rigid pipeline of thesis ch. 2 in one call: normals,
+  * slippage keypoints, ring curvature descriptors, the feature graph, RANSAC subgraph matching
+  * and simultaneous region growing. */
+
+#include <pcl_symmetry/common/errors.h>
+#include <pcl_symmetry/detection/symmetry_detector.h>
+#include <pcl_symmetry/features/point_kdtree.h>
+#include <pcl_symmetry/features/point_spacing.h>
+#include <pcl_symmetry/features/ring_curvature_histogram.h>
+#include <pcl_symmetry/features/slippage_keypoint.h>
+#include <pcl_symmetry/graph/feature_graph.h>
+#include <pcl_symmetry/matching/feature_graph_matcher.h>
+#include <pcl_symmetry/matching/icp_candidate_verifier.h>
+#include <pcl_symmetry/segmentation/symmetric_region_growing.h>
+#include <pcl_symmetry/version.h>
+
+#include <Eigen/Eigenvalues>
+#include <pcl/common/centroid.h>
+#include <pcl/common/common.h>
+#include <pcl/features/normal_3d_omp.h>
+#include <pcl/search/kdtree.h>
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace pcl_symmetry {
+
+namespace {
+
+using Cloud = pcl::PointCloud<pcl::PointXYZ>;
+using Normals = pcl::PointCloud<pcl::Normal>;
+using Clock = std::chrono::steady_clock;
+
+double
+millisecondsSince (Clock::time_point start)
+{
+  return std::chrono::duration<double, std::milli> (Clock::now () - start).count ();
+}
+
+unsigned
+threadCount (int threads)
+{
+#ifdef _OPENMP
+  return threads > 0 ? static_cast<unsigned> (threads) : static_cast<unsigned> (omp_get_max_threads ());
+#else
+  (void) threads;
+  return 1;
+#endif
+}
+
+/** The viewpoint normals are oriented towards when the scan has none: 2 bounding-box
+  * diagonals from the centroid along the axis of least variance, on its +z side (+y, +x when
+  * that axis is horizontal). A street scan of a facade gets outward normals this way. */
+Eigen::Vector3f
+viewpointOf (const Cloud& cloud)
+{
+  Eigen::Vector4f centroid;
+  Eigen::Matrix3f covariance;
+  pcl::computeMeanAndCovarianceMatrix (cloud, covariance, centroid);
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3f> pca (covariance);
+  Eigen::Vector3f axis = pca.eigenvectors ().col (0);
+  for (int c : {2, 1, 0})
+    if (std::abs (axis[c]) > 1e-3f) {
+      if (axis[c] < 0.0f)
+        axis = -axis;
+      break;
+    }
+  Eigen::Vector4f lo, hi;
+  pcl::getMinMax3D (cloud, lo, hi);
+  return centroid.head<3> () + 2.0f * (hi - lo).head<3> ().norm () * axis;
+}
+
+/** Median nearest-neighbour spacing of the cloud (metres; 0 for fewer than 2 points). */
+double
+spacingOf (const Cloud& cloud)
+{
+  std::vector<Eigen::Vector3f> points;
+  points.reserve (cloud.size ());
+  for (const auto& q : cloud)
+    points.emplace_back (q.x, q.y, q.z);
+  return medianPointSpacing (PointKdTree (std::move (points)));
+}
+
+} // namespace
+
+void
+SymmetryDetector::setParameters (const DetectionParameters& parameters)
+{
+  checkParameters (parameters);
+  parameters_ = parameters;
+}
+
+DetectionResult
+SymmetryDetector::detect (const Scan& scan) const
+{
+  const DetectionParameters& p = parameters_;
+  const unsigned threads = threadCount (p.threads);
+  DetectionResult result;
+  const auto report = [this] (const std::string& stage, double fraction) {
+    if (progress_)
+      progress_ (stage, fraction);
+  };
+
+  // Finite points, and their normals when the scan has usable ones.
+  Cloud::Ptr cloud (new Cloud);
+  Normals::Ptr normals (new Normals);
+  std::vector<int> to_scan;
+  bool input_normals = scan.has_normals && p.normals.use_input;
+  for (std::size_t i = 0; i < scan.cloud->size (); ++i) {
+    const auto& q = (*scan.cloud)[i];
+    if (!std::isfinite (q.x) || !std::isfinite (q.y) || !std::isfinite (q.z))
+      continue;
+    cloud->push_back (pcl::PointXYZ (q.x, q.y, q.z));
+    normals->push_back (pcl::Normal (q.normal_x, q.normal_y, q.normal_z));
+    to_scan.push_back (static_cast<int> (i));
+    if (input_normals && !(std::isfinite (q.normal_x) && std::isfinite (q.normal_y) && std::isfinite (q.normal_z)))
+      input_normals = false;
+  }
+  result.finite_points = cloud->size ();
+  if (cloud->size () < 3)
+    throw InputError ((scan.path.empty () ? std::string ("input") : scan.path) + ": " +
+                      std::to_string (cloud->size ()) +
+                      " finite points; symmetry detection needs at least 3");
+  result.resolved.input_normals = input_normals;
+
+  SymmetrySet& symmetry = result.symmetry;
+  symmetry.offset = scan.offset;
+  symmetry.num_input_points = scan.cloud->size ();
+  symmetry.producer = std::string ("pcl_symmetry_detect ") + PCL_SYMMETRY_VERSION_STRING;
+
+  auto start = Clock::now ();
+  report ("normals", 0.0);
+  if (!input_normals) {
+    pcl::NormalEstimationOMP<pcl::PointXYZ, pcl::Normal> estimator (threads);
+    estimator.setInputCloud (cloud);
+    estimator.setSearchMethod (pcl::search::KdTree<pcl::PointXYZ>::Ptr (new pcl::search::KdTree<pcl::PointXYZ>));
+    estimator.setKSearch (p.normals.neighbours);
+    const Eigen::Vector3f viewpoint = viewpointOf (*cloud);
+    estimator.setViewPoint (viewpoint.x (), viewpoint.y (), viewpoint.z ());
+    estimator.compute (*normals);
+  }
+  result.timings_ms.emplace_back ("normals", millisecondsSince (start));
+
+  // Keypoints and descriptors (ch. 2.3.1).
+  start = Clock::now ();
+  report ("keypoints", 0.0);
+  SlippageKeypoint<pcl::PointXYZ, pcl::Normal> detector;
+  detector.setInputCloud (cloud);
+  detector.setNormals (normals);
+  result.resolved.spacing = spacingOf (*cloud);
+  if (p.keypoints.smallest_scale > 0.0)
+    detector.setSmallestScale (p.keypoints.smallest_scale);
+  else if (result.resolved.spacing > 0.0)
+    detector.setSmallestScale (p.keypoints.spacing_factor * result.resolved.spacing);
+  detector.setNumberOfScales (p.keypoints.number_of_scales);
+  detector.setMinMeasure (static_cast<float> (p.keypoints.min_measure));
+  detector.setNumberOfThreads (threads);
+  detector.compute (result.keypoints);
+  result.resolved.keypoint_scales = detector.getScales ();
+  std::vector<int> keypoint_points;  // keypoint -> index into cloud
+  for (const int i : detector.getKeypointsIndices ()->indices)
+    keypoint_points.push_back (i);
+  for (const int i : keypoint_points)
+    result.keypoint_indices.push_back (to_scan[static_cast<std::size_t> (i)]);
+  result.timings_ms.emplace_back ("keypoints", millisecondsSince (start));
+
+  start = Clock::now ();
+  report ("descriptors", 0.0);
+  pcl::PointCloud<RingCurvatureSignature56> descriptors;
+  if (!result.keypoints.empty ()) {
+    RingCurvatureHistogram<pcl::PointXYZ, pcl::Normal> describer;
+    pcl::IndicesPtr indices (new pcl::Indices (keypoint_points.begin (), keypoint_points.end ()));
+    describer.setInputCloud (cloud);
+    describer.setInputNormals (normals);
+    describer.setIndices (indices);
+    describer.setScalesFromKeypoints (result.keypoints);
+    describer.setNumberOfThreads (threads);
+    describer.compute (descriptors);
+  }
+  result.timings_ms.emplace_back ("descriptors", millisecondsSince (start));
+
+  // Feature graph and RANSAC subgraph matching (ch. 2.3.2, 2.4).
+  start = Clock::now ();
+  report ("graph", 0.0);
+  auto graph = std::make_shared<FeatureGraph> ();
+  if (!result.keypoints.empty () && descriptors.size () == result.keypoints.size ())
+    graph->buildFromKeypoints (result.keypoints, descriptors, p.graph.neighbours);
+  result.graph = graph;
+  result.timings_ms.emplace_back ("graph", millisecondsSince (start));
+
+  start = Clock::now ();
+  report ("matching", 0.0);
+  SymmetrySet matched;
+  {
+    FeatureGraphMatcher matcher;
+    matcher.setInputGraph (graph);
+    matcher.setSeed (p.seed);
+    matcher.setEpsilon (p.matching.epsilon);
+    matcher.setPositionTolerance (p.matching.position_tolerance);
+    matcher.setNormalTolerance (p.matching.normal_tolerance);
+    matcher.setDescriptorTolerance (p.matching.descriptor_tolerance);
+    matcher.setScaleTolerance (p.matching.scale_tolerance);
+    matcher.setAllowReflections (p.matching.allow_reflections);
+    matcher.setNumberOfIterations (p.matching.iterations);
+    matcher.setMinInstances (p.matching.min_instances);
+    matcher.setMinFeatures (p.matching.min_features);
+    matcher.setNumberOfThreads (threads);
+    if (p.matching.icp_verification)
+      matcher.setCandidateVerifier (IcpCandidateVerifier<pcl::PointXYZ> (cloud, graph));
+    matcher.setProgressCallback ([&] (double f) {
+      report ("matching", f);
+      return true;
+    });
+    if (graph->numNodes () > 0)
+      matcher.match (matched);
+    result.matching = matcher.getResult ();
+  }
+  result.timings_ms.emplace_back ("matching", millisecondsSince (start));
+
+  // Simultaneous region growing (ch. 2.5, 2.6): features are keypoint indices, which map to
+  // cloud indices through keypoint_points.
+  start = Clock::now ();
+  report ("growing", 0.0);
+  SymmetricRegionGrowing<pcl::PointXYZ, pcl::Normal> growing;
+  growing.setInputCloud (cloud);
+  growing.setInputNormals (normals);
+  growing.setParameters (p.growing);
+  growing.setSymmetry (matched, keypoint_points);
+  growing.setProgressCallback ([&] (double f) {
+    report ("growing", f);
+    return true;
+  });
+  std::vector<pcl::PointIndices> regions;
+  growing.extract (regions);
+  result.resolved.growing = growing.getStatistics ();
+  result.timings_ms.emplace_back ("growing", millisecondsSince (start));
+  report ("growing", 1.0);
+
+  // Back to the scan's indices: points via to_scan, features stay keypoint indices.
+  const SymmetrySet& grown = growing.getResult ();
+  result.point_residuals.assign (scan.cloud->size (), std::numeric_limits<float>::quiet_NaN ());
+  const std::vector<float>& residuals = growing.getPointResiduals ();
+  for (std::size_t i = 0; i < residuals.size (); ++i)
+    result.point_residuals[static_cast<std::size_t> (to_scan[i])] = residuals[i];
+  symmetry.instance_sets = grown.instance_sets;
+  int set_id = 0, instance_id = 0;
+  for (InstanceSet& set : symmetry.instance_sets) {
+    set.id = ++set_id;
+    for (Instance& instance : set.instances) {
+      instance.id = ++instance_id;
+      for (int& index : instance.point_indices)
+        index = to_scan[static_cast<std::size_t> (index)];
+      result.points_covered += instance.point_indices.size ();
+    }
+  }
+  for (const auto& t : result.timings_ms)
+    symmetry.timings_ms[t.first] = t.second;
+  const GrowingStatistics& g = result.resolved.growing;
+  symmetry.parameters["seed"] = static_cast<std::int64_t> (p.seed);
+  symmetry.parameters["spacing"] = g.spacing;
+  symmetry.parameters["noise"] = g.noise;
+  symmetry.parameters["keypoints.count"] = static_cast<std::int64_t> (result.keypoints.size ());
+  symmetry.parameters["matching.allow_reflections"] = p.matching.allow_reflections;
+  symmetry.parameters["growing.method"] = toString (g.method);
+  symmetry.parameters["growing.distance_tolerance"] = g.distance_tolerance;
+  symmetry.parameters["growing.normal_tolerance_deg"] = p.growing.normal_tolerance_deg;
+  symmetry.parameters["growing.cell_size"] = g.cell_size;
+  symmetry.parameters["growing.mls_sigma"] = g.mls_sigma;
+  return result;
+}
+
+} // namespace pcl_symmetry

@@ -1,0 +1,223 @@
+/** \file grow_symmetric_regions.cpp  The growing core: derive the tolerances from the data, set
+  * up the instances and their seeds, grow (point-wise or on the grid), refine the transforms
+  * with ICP and grow again, then gather regions and residuals. */
+
+#include "growing_stages.h"
+
+#include <pcl_symmetry/common/errors.h>
+#include <pcl_symmetry/features/point_spacing.h>
+#include <pcl_symmetry/segmentation/symmetric_region_growing.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace pcl_symmetry {
+
+namespace {
+
+using growing_detail::Context;
+using growing_detail::GrowInstance;
+using growing_detail::GrowSet;
+using growing_detail::kUnlabelled;
+
+constexpr double kPi = 3.14159265358979323846;
+
+void
+deriveTolerances (Context& context)
+{
+  const RegionGrowingParameters& p = context.parameters;
+  GrowingStatistics& s = context.statistics;
+  s.spacing = medianPointSpacing (context.tree);
+  s.noise = growing_detail::estimateNoise (context.tree, p.neighbours);
+  s.distance_tolerance = p.distance_tolerance > 0.0 ? p.distance_tolerance
+                                                    : std::max (2.0 * s.spacing, 4.0 * s.noise);
+  s.mls_sigma = p.mls_sigma > 0.0 ? p.mls_sigma : 2.0 * s.spacing + 2.0 * s.noise;
+  s.cell_size = p.cell_size > 0.0 ? p.cell_size : 2.0 * s.spacing;
+  auto& t = context.tolerances;
+  t.distance = static_cast<float> (s.distance_tolerance);
+  t.normal_cos = static_cast<float> (std::cos (p.normal_tolerance_deg * kPi / 180.0));
+  t.point_normal_cos = static_cast<float> (std::cos (p.point_normal_tolerance_deg * kPi / 180.0));
+  t.mls_sigma = static_cast<float> (std::max (s.mls_sigma, 1e-9));
+  t.cell_size = static_cast<float> (std::max (s.cell_size, 1e-9));
+  t.comparison_radius = 2.0f * std::sqrt (3.0f) * t.cell_size;
+}
+
+/** Seeds of an instance: its features' points, as indices into context.points. */
+std::vector<int>
+seedPoints (const Instance& instance, const std::vector<int>& feature_points,
+            const std::vector<int>& cloud_to_internal)
+{
+  std::vector<int> seeds;
+  for (const int f : instance.feature_indices) {
+    if (f < 0)
+      continue;
+    int cloud_index = f;
+    if (!feature_points.empty ()) {
+      if (static_cast<std::size_t> (f) >= feature_points.size ())
+        throw ParameterError ("seeds: instance " + std::to_string (instance.id) + " names feature " +
+                              std::to_string (f) + " but only " + std::to_string (feature_points.size ()) +
+                              " feature points were given");
+      cloud_index = feature_points[static_cast<std::size_t> (f)];
+    }
+    if (cloud_index < 0 || static_cast<std::size_t> (cloud_index) >= cloud_to_internal.size ())
+      throw ParameterError ("seeds: instance " + std::to_string (instance.id) + " has a seed point " +
+                            std::to_string (cloud_index) + " outside the cloud (" +
+                            std::to_string (cloud_to_internal.size ()) + " points)");
+    const int internal = cloud_to_internal[static_cast<std::size_t> (cloud_index)];
+    if (internal >= 0)
+      seeds.push_back (internal);
+  }
+  std::sort (seeds.begin (), seeds.end ());
+  seeds.erase (std::unique (seeds.begin (), seeds.end ()), seeds.end ());
+  return seeds;
+}
+
+bool
+grow (Context& context, const GrowingProgress& progress, double from, double to)
+{
+  std::fill (context.labels.begin (), context.labels.end (), kUnlabelled);
+  const GrowingProgress scaled = progress ? GrowingProgress ([&] (double f) { return progress (from + (to - from) * f); })
+                                          : GrowingProgress ();
+  ++context.statistics.passes;
+  return context.statistics.method == GrowingMethod::grid ? growing_detail::growOnGrid (context, scaled)
+                                                          : growing_detail::growPointWise (context, scaled);
+}
+
+} // namespace
+
+GrowingOutput
+growSymmetricRegions (const GrowingInput& input, const SymmetrySet& seeds,
+                      const std::vector<int>& feature_points,
+                      const RegionGrowingParameters& parameters, const GrowingProgress& progress)
+{
+  checkParameters (parameters);
+  if (input.cloud_indices.size () != input.points.size ())
+    throw ParameterError ("GrowingInput: cloud_indices and points differ in size");
+  GrowingOutput output;
+  output.symmetry = seeds;
+  output.point_residuals.assign (input.cloud_size, std::numeric_limits<float>::quiet_NaN ());
+
+  Context context;
+  context.points = &input.points;
+  context.parameters = parameters;
+  context.tree = PointKdTree (input.points);
+  deriveTolerances (context);
+  context.statistics.method = parameters.method;
+  if (parameters.method == GrowingMethod::automatic)
+    context.statistics.method = input.points.size () <= parameters.grid_threshold ? GrowingMethod::point_wise
+                                                                                 : GrowingMethod::grid;
+
+  bool normals_ok = input.normals.size () == input.points.size ();
+  for (std::size_t i = 0; normals_ok && i < input.normals.size (); ++i)
+    normals_ok = input.normals[i].allFinite () && input.normals[i].squaredNorm () > 0.5f;
+  context.normals = normals_ok ? input.normals : growing_detail::estimateNormals (context.tree, parameters.neighbours);
+
+  std::vector<int> cloud_to_internal (input.cloud_size, -1);
+  for (std::size_t i = 0; i < input.cloud_indices.size (); ++i) {
+    const int c = input.cloud_indices[i];
+    if (c < 0 || static_cast<std::size_t> (c) >= input.cloud_size)
+      throw ParameterError ("GrowingInput: cloud index " + std::to_string (c) + " outside the cloud");
+    cloud_to_internal[static_cast<std::size_t> (c)] = static_cast<int> (i);
+  }
+
+  // Instances and their seeds; sets with fewer than two instances cannot be compared.
+  std::vector<std::pair<std::size_t, std::size_t>> origin;  // (set, instance) in seeds
+  for (std::size_t s = 0; s < seeds.instance_sets.size (); ++s) {
+    const InstanceSet& set = seeds.instance_sets[s];
+    if (set.instances.size () < 2)
+      continue;
+    GrowSet grow_set;
+    for (std::size_t i = 0; i < set.instances.size (); ++i) {
+      GrowInstance instance;
+      instance.set = static_cast<int> (context.sets.size ());
+      instance.member = static_cast<int> (i);
+      instance.from_urshape = Eigen::Affine3f (set.instances[i].transform.cast<float> ());
+      growing_detail::updateInverse (instance);
+      instance.seeds = seedPoints (set.instances[i], feature_points, cloud_to_internal);
+      grow_set.members.push_back (static_cast<int> (context.instances.size ()));
+      context.instances.push_back (std::move (instance));
+      origin.emplace_back (s, i);
+    }
+    context.sets.push_back (std::move (grow_set));
+  }
+  context.labels.assign (input.points.size (), kUnlabelled);
+
+  if (!context.instances.empty () && input.points.size () >= 3) {
+    const bool refine = parameters.refine_transforms;
+    bool ok = grow (context, progress, 0.0, refine ? 0.45 : 0.9);
+    if (ok && refine) {
+      growing_detail::refineTransforms (context);
+      ok = grow (context, progress, 0.5, 0.9);
+    }
+    (void) ok;  // a cancelled growing keeps what it has
+  }
+  const std::vector<float> residuals = growing_detail::pointResiduals (context);
+
+  // Gather: per instance its cloud indices (ascending) and residuals.
+  std::vector<std::vector<int>> regions (context.instances.size ());
+  for (std::size_t p = 0; p < context.labels.size (); ++p)
+    if (context.labels[p] != kUnlabelled)
+      regions[static_cast<std::size_t> (context.labels[p])].push_back (static_cast<int> (p));
+  SymmetrySet& result = output.symmetry;
+  for (auto& set : result.instance_sets)
+    for (auto& instance : set.instances) {
+      instance.point_indices.clear ();
+      instance.residuals.clear ();
+      instance.num_points = 0;
+    }
+  for (std::size_t k = 0; k < context.instances.size (); ++k) {
+    Instance& instance = result.instance_sets[origin[k].first].instances[origin[k].second];
+    instance.transform = context.instances[k].from_urshape.matrix ().cast<double> ();
+    instance.transform.row (3) << 0.0, 0.0, 0.0, 1.0;
+    for (const int p : regions[k]) {
+      const int cloud_index = input.cloud_indices[static_cast<std::size_t> (p)];
+      instance.point_indices.push_back (cloud_index);
+      instance.residuals.push_back (residuals[static_cast<std::size_t> (p)]);
+    }
+    std::vector<std::size_t> order (instance.point_indices.size ());
+    for (std::size_t i = 0; i < order.size (); ++i)
+      order[i] = i;
+    std::sort (order.begin (), order.end (), [&] (std::size_t a, std::size_t b) {
+      return instance.point_indices[a] < instance.point_indices[b];
+    });
+    std::vector<int> sorted_points;
+    std::vector<float> sorted_residuals;
+    for (const std::size_t i : order) {
+      sorted_points.push_back (instance.point_indices[i]);
+      sorted_residuals.push_back (instance.residuals[i]);
+    }
+    instance.point_indices = std::move (sorted_points);
+    instance.residuals = std::move (sorted_residuals);
+    instance.num_points = instance.point_indices.size ();
+  }
+
+  // Drop instances that grew too little, then sets left with fewer than two instances.
+  std::vector<InstanceSet> kept;
+  for (auto& set : result.instance_sets) {
+    if (set.instances.size () < 2)
+      continue;
+    std::vector<Instance> instances;
+    for (auto& instance : set.instances)
+      if (instance.point_indices.size () >= parameters.min_instance_points)
+        instances.push_back (std::move (instance));
+    if (instances.size () < 2)
+      continue;
+    set.instances = std::move (instances);
+    kept.push_back (std::move (set));
+  }
+  result.instance_sets = std::move (kept);
+  std::size_t covered = 0;
+  for (const auto& set : result.instance_sets)
+    for (const auto& instance : set.instances) {
+      covered += instance.point_indices.size ();
+      for (std::size_t k = 0; k < instance.point_indices.size (); ++k)
+        output.point_residuals[static_cast<std::size_t> (instance.point_indices[k])] = instance.residuals[k];
+    }
+  context.statistics.points_covered = covered;
+  output.statistics = context.statistics;
+  return output;
+}
+
+} // namespace pcl_symmetry

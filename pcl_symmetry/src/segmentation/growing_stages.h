@@ -1,0 +1,35 @@
+#pragma once
+
+/** \file growing_stages.h  (private) The stages of growSymmetricRegions, one file each. */
+
+#include "growing_context.h"
+
+#include <pcl_symmetry/segmentation/symmetric_region_growing.h>
+
+#include <vector>
+
+namespace pcl_symmetry {
+namespace growing_detail {
+
+/** Ch. 2.5: grow every instance point by point from its seeds; fills context.labels.
+  * \return false when \a progress cancelled. */
+bool
+growPointWise (Context& context, const GrowingProgress& progress);
+
+/** Ch. 2.6: grow every instance set cell by cell on a grid over its urshape; fills
+  * context.labels. \return false when \a progress cancelled. */
+bool
+growOnGrid (Context& context, const GrowingProgress& progress);
+
+/** Ch. 2.5, "Improving the accuracy": re-estimate each non-reference instance's transform by
+  * point-to-plane ICP (PCL) of the reference region onto the instance's region. */
+void
+refineTransforms (Context& context);
+
+/** Per point: median point-to-plane distance of its images in (up to 6) other instances of
+  * its set to the data there; NaN for unlabelled points. */
+std::vector<float>
+pointResiduals (const Context& context);
+
+} // namespace growing_detail
+} // namespace pcl_symmetry
