@@ -153,6 +153,7 @@ TEST (SymmetricRegionGrowing, FacadeFromTrueTransformsPointWise)
   EXPECT_GE (e.instance_recall, 0.9);
   EXPECT_GE (e.precision, 0.9);
   EXPECT_GE (e.set_purity, 0.9);
+  EXPECT_LE (e.median_transform_error, 0.02);  // ICP refinement keeps the true transforms
   EXPECT_EQ (g.result.validate (scene.cloud->size ()), "");
 }
 
@@ -166,6 +167,7 @@ TEST (SymmetricRegionGrowing, FacadeFromTrueTransformsGrid)
   EXPECT_GE (e.instance_recall, 0.9);
   EXPECT_GE (e.precision, 0.9);
   EXPECT_GE (e.set_purity, 0.9);
+  EXPECT_LE (e.median_transform_error, 0.02);  // ICP refinement keeps the true transforms
   EXPECT_EQ (g.result.validate (scene.cloud->size ()), "");
 }
 
@@ -180,4 +182,112 @@ TEST (SymmetricRegionGrowing, ReliefFromTrueTransforms)
     EXPECT_GE (e.precision, 0.9) << pcl_symmetry::toString (method);
     EXPECT_EQ (g.result.validate (scene.cloud->size ()), "");
   }
+}
+
+TEST (SymmetricRegionGrowing, GrowsOverAHoleInOneInstance)
+{
+  const Scene full = generated ("facade", 100000);
+  // Cut a hole of 0.25 m radius into the middle of the first window's points.
+  const auto& window = full.truth.instance_sets.front ().instances[1];
+  const Eigen::Vector3f centre =
+      (*full.cloud)[window.point_indices[window.point_indices.size () / 2]].getVector3fMap ();
+  Scene holed;
+  std::vector<int> new_index (full.cloud->size (), -1);
+  for (std::size_t i = 0; i < full.cloud->size (); ++i) {
+    if (((*full.cloud)[i].getVector3fMap () - centre).norm () < 0.25f)
+      continue;
+    new_index[i] = static_cast<int> (holed.cloud->size ());
+    holed.cloud->push_back ((*full.cloud)[i]);
+    holed.normals->push_back ((*full.normals)[i]);
+  }
+  ASSERT_LT (holed.cloud->size (), full.cloud->size ());
+  holed.truth = full.truth;
+  holed.truth.num_input_points = holed.cloud->size ();
+  for (auto& set : holed.truth.instance_sets)
+    for (auto& instance : set.instances) {
+      std::vector<int> kept;
+      for (const int p : instance.point_indices)
+        if (new_index[static_cast<std::size_t> (p)] >= 0)
+          kept.push_back (new_index[static_cast<std::size_t> (p)]);
+      instance.point_indices = kept;
+      instance.num_points = kept.size ();
+    }
+  const Grown g = grow (holed, seedsFromTruth (holed), GrowingMethod::grid);
+  const auto e = score (holed, g.result);
+  print ("facade with a hole", e, g);
+  printMissed (holed, g.result);
+  EXPECT_GE (e.instance_recall, 0.9);
+  // The holed window itself: most of its remaining points are found, on both sides of the hole.
+  const auto labels = g.result.labels (holed.cloud->size ());
+  const auto& holed_window = holed.truth.instance_sets.front ().instances[1];
+  std::size_t labelled = 0;
+  for (const int p : holed_window.point_indices)
+    labelled += labels[static_cast<std::size_t> (p)] != 0 ? 1 : 0;
+  EXPECT_GE (static_cast<double> (labelled), 0.8 * holed_window.point_indices.size ());
+  EXPECT_GT (g.statistics.holes, 0u);
+}
+
+TEST (SymmetricRegionGrowing, RegionsAreDisjointAndTheSameAtAnyThreadCount)
+{
+  const Scene scene = generated ("facade", 60000, 4);
+  const SymmetrySet seeds = seedsFromTruth (scene);
+  for (const GrowingMethod method : {GrowingMethod::point_wise, GrowingMethod::grid}) {
+#ifdef _OPENMP
+    omp_set_num_threads (1);
+#endif
+    const Grown one = grow (scene, seeds, method);
+#ifdef _OPENMP
+    omp_set_num_threads (2);
+#endif
+    const Grown two = grow (scene, seeds, method);
+    ASSERT_FALSE (one.regions.empty ());
+    EXPECT_EQ (one.result.labels (scene.cloud->size ()), two.result.labels (scene.cloud->size ()));
+    std::set<int> seen;
+    for (const auto& region : two.regions)
+      for (const int p : region.indices)
+        EXPECT_TRUE (seen.insert (p).second) << "point " << p << " in two regions";
+    EXPECT_EQ (seen.size (), two.statistics.points_covered);
+  }
+}
+
+TEST (SymmetricRegionGrowing, BadInputGivesEmptyRegions)
+{
+  pcl::console::setVerbosityLevel (pcl::console::L_ALWAYS);
+  SymmetricRegionGrowing<pcl::PointXYZ, pcl::Normal> growing;
+  std::vector<pcl::PointIndices> regions (3);
+  growing.extract (regions);  // no input
+  EXPECT_TRUE (regions.empty ());
+
+  growing.setInputCloud (Cloud::Ptr (new Cloud));
+  regions.resize (1);
+  growing.extract (regions);  // empty cloud
+  EXPECT_TRUE (regions.empty ());
+
+  const Scene scene = generated ("facade", 60000, 5);
+  growing.setInputCloud (scene.cloud);
+  Normals::Ptr short_normals (new Normals);
+  short_normals->resize (10);
+  growing.setInputNormals (short_normals);
+  growing.setSymmetry (seedsFromTruth (scene));
+  growing.extract (regions);  // size mismatch
+  EXPECT_TRUE (regions.empty ());
+
+  growing.setInputNormals (scene.normals);
+  SymmetrySet beyond = seedsFromTruth (scene);
+  beyond.instance_sets.front ().instances.front ().feature_indices.push_back (static_cast<int> (scene.cloud->size ()) + 5);
+  growing.setSymmetry (beyond);
+  growing.extract (regions);  // a seed beyond the cloud
+  EXPECT_TRUE (regions.empty ());
+  pcl::console::setVerbosityLevel (pcl::console::L_INFO);
+
+  EXPECT_THROW (growing.setNumberOfNeighbours (0), pcl_symmetry::ParameterError);
+  EXPECT_THROW (growing.setDistanceTolerance (-1.0), pcl_symmetry::ParameterError);
+  EXPECT_THROW (growing.setNormalTolerance (0.0), pcl_symmetry::ParameterError);
+  EXPECT_THROW (growing.setNormalTolerance (120.0), pcl_symmetry::ParameterError);
+  EXPECT_THROW (growing.setCellSize (std::nan ("")), pcl_symmetry::ParameterError);
+  pcl_symmetry::RegionGrowingParameters p;
+  p.hole_share = 1.0;
+  EXPECT_THROW (growing.setParameters (p), pcl_symmetry::ParameterError);
+  EXPECT_THROW (pcl_symmetry::growingMethodFromString ("voxel"), pcl_symmetry::ParameterError);
+  EXPECT_EQ (pcl_symmetry::growingMethodFromString ("grid"), GrowingMethod::grid);
 }
