@@ -33,3 +33,22 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_matching.cpp)
   target_link_libraries(bench_matching PRIVATE pcl_symmetry_bench_common)
   pcl_symmetry_set_warnings(bench_matching)
 endif()
+
+# Issue #5: the whole detector (SymmetryDetector), speed and memory against one normal estimation
+# pass on generated facades of 250k to 4M points.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_detect.cpp)
+  add_executable(bench_detect bench_detect.cpp)
+  target_link_libraries(bench_detect PRIVATE pcl_symmetry_bench_common)
+  pcl_symmetry_set_warnings(bench_detect)
+endif()
+
+# Issue #5: detection quality with default parameters on generated scenes and the real scans
+# (NUIST labels through truthFromLabels, the CGAL arched windows of data/*.json).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_detect_quality.cpp)
+  add_executable(bench_detect_quality bench_detect_quality.cpp)
+  target_link_libraries(bench_detect_quality PRIVATE pcl_symmetry_bench_common
+    nlohmann_json::nlohmann_json)
+  target_compile_definitions(bench_detect_quality PRIVATE
+    PCL_SYMMETRY_BENCH_ANNOTATION="${CMAKE_CURRENT_SOURCE_DIR}/data/cgal_building_arched_windows.json")
+  pcl_symmetry_set_warnings(bench_detect_quality)
+endif()

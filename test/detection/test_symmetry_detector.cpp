@@ -15,6 +15,7 @@
 #include <cmath>
 #include <iostream>
 #include <limits>
+#include <map>
 #include <optional>
 #include <string>
 
@@ -84,6 +85,38 @@ score (const Case& c, const DetectionResult& r, const std::string& name)
   for (const auto& t : r.timings_ms)
     std::cout << " " << t.first << " " << static_cast<long> (t.second);
   std::cout << " ms" << std::endl;
+  // Each predicted instance: its points and the true instance holding most of them.
+  const auto truth_labels = c.truth.labels (c.points.size ());
+  for (const auto& set : r.symmetry.instance_sets) {
+    std::cout << "  set " << set.id << ":";
+    for (const auto& instance : set.instances) {
+      std::map<std::uint32_t, std::size_t> count;
+      for (const int p : instance.point_indices)
+        ++count[truth_labels[static_cast<std::size_t> (p)]];
+      std::uint32_t best = 0;
+      std::size_t most = 0;
+      for (const auto& k : count)
+        if (k.first != 0 && k.second > most) {
+          most = k.second;
+          best = k.first;
+        }
+      std::cout << " [" << instance.point_indices.size () << (instance.isReflection () ? " m" : "") << " -> t"
+                << best << " " << most << "]";
+    }
+    std::cout << std::endl;
+  }
+  if (getenv ("PCL_SYMMETRY_TEST_VERBOSE")) {
+    std::map<std::uint32_t, int> keypoints_in;
+    for (const int k : r.keypoint_indices)
+      ++keypoints_in[truth_labels[static_cast<std::size_t> (k)]];
+    std::cout << "  keypoints per true instance:";
+    for (const auto& k : keypoints_in)
+      std::cout << " t" << k.first << ":" << k.second;
+    std::cout << std::endl << "  matcher sets:";
+    for (const auto& set : r.matching.sets)
+      std::cout << " " << set.instances.size () << "x" << set.instances.front ().features.size ();
+    std::cout << std::endl;
+  }
   return e;
 }
 

@@ -1,4 +1,7 @@
 pcl_symmetry_add_test(test_symmetry_json test_symmetry_json.cpp)
 pcl_symmetry_add_test(test_atomic_file test_atomic_file.cpp)
 pcl_symmetry_add_test(test_detection_output test_detection_output.cpp)
+pcl_symmetry_add_test(test_detection_config test_detection_config.cpp)
+target_link_libraries(test_detection_config PRIVATE nlohmann_json::nlohmann_json)
+pcl_symmetry_add_test(test_detection_visuals test_detection_visuals.cpp)
 add_subdirectory(readers)

@@ -59,8 +59,8 @@ threadCount (int threads)
 Eigen::Vector3f
 viewpointOf (const Cloud& cloud)
 {
-  Eigen::Vector4f centroid;
-  Eigen::Matrix3f covariance;
+  Eigen::Vector4f centroid = Eigen::Vector4f::Zero ();
+  Eigen::Matrix3f covariance = Eigen::Matrix3f::Identity ();
   pcl::computeMeanAndCovarianceMatrix (cloud, covariance, centroid);
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3f> pca (covariance);
   Eigen::Vector3f axis = pca.eigenvectors ().col (0);

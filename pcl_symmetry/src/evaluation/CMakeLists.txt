@@ -1,3 +1,4 @@
 # Scorer: a result against ground truth (docs/evaluation.md).
 target_sources(pcl_symmetry PRIVATE
-  evaluate_symmetry.cpp)
+  evaluate_symmetry.cpp
+  labelled_truth.cpp)

@@ -1,6 +1,8 @@
 target_sources(pcl_symmetry PRIVATE
   atomic_file.cpp
+  detection_config.cpp
   detection_output.cpp
+  detection_visuals.cpp
   symmetry_json.cpp)
 # The point cloud and mesh readers, one file per format.
 add_subdirectory(readers)

@@ -137,7 +137,9 @@ matchEdge (const Context& context, int a, int b, int a2, int b2, EdgeMatch out[2
     match.transform = fit.transform;
     match.distance = (length_term + 0.5 * (term_a + term_b) + position_term + normal_term) / 4.0;
   }
-  if (found == 2 && out[1].distance < out[0].distance)
+  // Both fit when the piece is mirror symmetric (a window): the proper motion comes first
+  // unless the mirrored one is clearly closer.
+  if (found == 2 && out[1].distance < 0.5 * out[0].distance)
     std::swap (out[0], out[1]);
   return found;
 }

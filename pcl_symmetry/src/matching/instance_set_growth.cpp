@@ -112,12 +112,20 @@ resolveMirrorAlternatives (const Context& context, const Occupancy& occupancy, i
   for (const auto& entry : by_target) {
     std::size_t best = entry.second.front ();
     if (entry.second.size () > 1) {
+      // Most local support wins; on a tie (a mirror-symmetric piece such as a window fits
+      // both ways) the proper rotation, then the smaller distance.
       int best_support = -1;
+      bool best_mirrored = true;
       for (const std::size_t m : entry.second) {
         const int support = localSupport (context, occupancy, a, b, matches[m].transform);
-        if (support > best_support ||
-            (support == best_support && matches[m].distance < matches[best].distance)) {
+        const bool mirrored = matches[m].transform.topLeftCorner<3, 3> ().determinant () < 0.0;
+        const bool better = support > best_support ||
+                            (support == best_support && best_mirrored && !mirrored) ||
+                            (support == best_support && mirrored == best_mirrored &&
+                             matches[m].distance < matches[best].distance);
+        if (better) {
           best_support = support;
+          best_mirrored = mirrored;
           best = m;
         }
       }
