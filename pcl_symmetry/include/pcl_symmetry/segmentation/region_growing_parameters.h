@@ -2,7 +2,8 @@
 
 /** \file region_growing_parameters.h  The parameters of SymmetricRegionGrowing (thesis ch. 2.5,
   * 2.6) and what the growing derived from the data. A value of 0 means "derive from the data";
-  * the derived values are reported in GrowingStatistics. */
+  * the derived values are reported in GrowingStatistics. In the detector's JSON config each
+  * field is "growing.<field>" ("growing.cell_size"). */
 
 #include <pcl_symmetry/exports.h>
 
