@@ -9,3 +9,13 @@ foreach(_source ${_app_sources})
   get_filename_component(_name ${_source} NAME_WE)
   pcl_symmetry_add_app(${_name} ${_source})
 endforeach()
+
+# The viewer renders with PCLVisualizer; without PCL's visualization component (see
+# cmake/PclSymmetryDependencies.cmake) it is left out of the build.
+if(TARGET pcl_symmetry_viewer)
+  if(TARGET pcl_visualization)
+    target_link_libraries(pcl_symmetry_viewer PRIVATE pcl_visualization)
+  else()
+    set_target_properties(pcl_symmetry_viewer PROPERTIES EXCLUDE_FROM_ALL TRUE)
+  endif()
+endif()

@@ -16,3 +16,23 @@ foreach(_target pcl_common pcl_io pcl_kdtree pcl_search pcl_features pcl_keypoin
     message(FATAL_ERROR "PCL was found but the imported target ${_target} is missing")
   endif()
 endforeach()
+
+# pcl_visualization (VTK rendering) is for the viewer app only: a separate, optional search so
+# that the library and the other apps build without it. PCLConfig skips the components found
+# above but resets PCL_INCLUDE_DIRS and the other result variables: keep those of the first call.
+if(PCL_SYMMETRY_BUILD_APPS)
+  set(_pcl_result_variables PCL_FOUND PCL_INCLUDE_DIRS PCL_LIBRARIES PCL_LIBRARY_DIRS
+                            PCL_DEFINITIONS PCL_COMPONENTS)
+  foreach(_variable ${_pcl_result_variables})
+    set(_kept_${_variable} "${${_variable}}")
+  endforeach()
+  find_package(PCL 1.13 QUIET COMPONENTS visualization)
+  foreach(_variable ${_pcl_result_variables})
+    set(${_variable} "${_kept_${_variable}}")
+    unset(_kept_${_variable})
+  endforeach()
+  unset(_pcl_result_variables)
+  if(NOT TARGET pcl_visualization)
+    message(STATUS "PCL visualization (VTK) not found: pcl_symmetry_viewer is not built")
+  endif()
+endif()

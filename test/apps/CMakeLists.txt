@@ -6,3 +6,14 @@ if(TARGET pcl_symmetry_detect)
   add_dependencies(test_detect_app pcl_symmetry_detect)
   set_tests_properties(test_detect_app PROPERTIES TIMEOUT 300)
 endif()
+
+# The viewer's screenshots, rendered under xvfb-run (skipped without it) on a result of
+# pcl_symmetry_detect; the PNGs are decoded with VTK's reader.
+if(TARGET pcl_symmetry_viewer AND TARGET pcl_symmetry_detect AND TARGET pcl_visualization
+   AND TARGET VTK::IOImage)
+  pcl_symmetry_add_test(test_viewer_app test_viewer_app.cpp
+    ARGS $<TARGET_FILE:pcl_symmetry_viewer> $<TARGET_FILE:pcl_symmetry_detect>)
+  target_link_libraries(test_viewer_app PRIVATE VTK::IOImage)
+  add_dependencies(test_viewer_app pcl_symmetry_viewer pcl_symmetry_detect)
+  set_tests_properties(test_viewer_app PROPERTIES TIMEOUT 120)
+endif()

@@ -40,6 +40,8 @@ checkParameters (const DetectionParameters& p)
   atLeast ("normals.neighbours", p.normals.neighbours, 3);
   atLeast ("keypoints.smallest_scale", p.keypoints.smallest_scale, 0);
   positive ("keypoints.spacing_factor", p.keypoints.spacing_factor);
+  if (!(p.keypoints.extent_factor >= 0.0 && p.keypoints.extent_factor < 1.0))
+    fail ("keypoints.extent_factor", "must be in [0, 1)", p.keypoints.extent_factor);
   if (p.keypoints.number_of_scales < 1 || p.keypoints.number_of_scales > 12)
     fail ("keypoints.number_of_scales", "must be in [1, 12]", p.keypoints.number_of_scales);
   if (!(p.keypoints.min_measure >= 0.0 && p.keypoints.min_measure <= 1.0))

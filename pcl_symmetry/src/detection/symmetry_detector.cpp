@@ -20,6 +20,7 @@
 #include <pcl/features/normal_3d_omp.h>
 #include <pcl/search/kdtree.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -155,8 +156,14 @@ SymmetryDetector::detect (const Scan& scan) const
   result.resolved.spacing = spacingOf (*cloud);
   if (p.keypoints.smallest_scale > 0.0)
     detector.setSmallestScale (p.keypoints.smallest_scale);
-  else if (result.resolved.spacing > 0.0)
-    detector.setSmallestScale (p.keypoints.spacing_factor * result.resolved.spacing);
+  else {
+    Eigen::Vector4f lo, hi;
+    pcl::getMinMax3D (*cloud, lo, hi);
+    const double eps1 = std::max (p.keypoints.spacing_factor * result.resolved.spacing,
+                                  p.keypoints.extent_factor * static_cast<double> ((hi - lo).head<3> ().norm ()));
+    if (eps1 > 0.0)
+      detector.setSmallestScale (eps1);
+  }
   detector.setNumberOfScales (p.keypoints.number_of_scales);
   detector.setMinMeasure (static_cast<float> (p.keypoints.min_measure));
   detector.setNumberOfThreads (threads);

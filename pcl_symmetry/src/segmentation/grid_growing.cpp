@@ -162,6 +162,8 @@ growOnGrid (Context& context, const GrowingProgress& progress)
   std::vector<std::unordered_map<CellKey, char>> decided (context.sets.size ());
   for (std::size_t a = 0; a < context.instances.size (); ++a) {
     const GrowInstance& instance = context.instances[a];
+    if (!instance.active)
+      continue;
     for (const int s : instance.seeds) {
       const Eigen::Vector3f u = instance.to_urshape * points[static_cast<std::size_t> (s)];
       const Eigen::Vector3i c = cellOf (u, h);

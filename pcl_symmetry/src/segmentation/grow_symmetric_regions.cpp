@@ -34,7 +34,7 @@ deriveTolerances (Context& context)
   s.distance_tolerance = p.distance_tolerance > 0.0 ? p.distance_tolerance
                                                     : std::max (2.0 * s.spacing, 4.0 * s.noise);
   s.mls_sigma = p.mls_sigma > 0.0 ? p.mls_sigma : 2.0 * s.spacing + 2.0 * s.noise;
-  s.cell_size = p.cell_size > 0.0 ? p.cell_size : 2.0 * s.spacing;
+  s.cell_size = p.cell_size > 0.0 ? p.cell_size : 3.0 * s.spacing;
   auto& t = context.tolerances;
   t.distance = static_cast<float> (s.distance_tolerance);
   t.normal_cos = static_cast<float> (std::cos (p.normal_tolerance_deg * kPi / 180.0));
@@ -83,6 +83,41 @@ grow (Context& context, const GrowingProgress& progress, double from, double to)
   ++context.statistics.passes;
   return context.statistics.method == GrowingMethod::grid ? growing_detail::growOnGrid (context, scaled)
                                                           : growing_detail::growPointWise (context, scaled);
+}
+
+/** The seed-support check: drop (from their sets' growing) the instances of which fewer than
+  * min_seed_support of the seed points joined the region; sets left with one instance stop
+  * growing. \return whether anything was dropped. */
+bool
+dropUnsupported (Context& context)
+{
+  const double share = context.parameters.min_seed_support;
+  if (share <= 0.0)
+    return false;
+  bool dropped = false;
+  for (GrowSet& set : context.sets) {
+    std::vector<int> kept;
+    for (const int member : set.members) {
+      const GrowInstance& instance = context.instances[static_cast<std::size_t> (member)];
+      std::size_t joined = 0;
+      for (const int s : instance.seeds)
+        joined += context.labels[static_cast<std::size_t> (s)] == member ? 1 : 0;
+      if (!instance.seeds.empty () &&
+          static_cast<double> (joined) >= share * static_cast<double> (instance.seeds.size ()) - 1e-9)
+        kept.push_back (member);
+      else {
+        ++context.statistics.unsupported_instances;
+        dropped = true;
+      }
+    }
+    if (kept.size () < 2)
+      kept.clear ();
+    for (const int member : set.members)
+      context.instances[static_cast<std::size_t> (member)].active =
+          std::find (kept.begin (), kept.end (), member) != kept.end ();
+    set.members = kept;
+  }
+  return dropped;
 }
 
 } // namespace
@@ -145,13 +180,12 @@ growSymmetricRegions (const GrowingInput& input, const SymmetrySet& seeds,
   context.labels.assign (input.points.size (), kUnlabelled);
 
   if (!context.instances.empty () && input.points.size () >= 3) {
-    const bool refine = parameters.refine_transforms;
-    bool ok = grow (context, progress, 0.0, refine ? 0.45 : 0.9);
-    if (ok && refine) {
+    const bool ok = grow (context, progress, 0.0, 0.45);
+    const bool dropped = ok && dropUnsupported (context);
+    if (ok && parameters.refine_transforms)
       growing_detail::refineTransforms (context);
-      ok = grow (context, progress, 0.5, 0.9);
-    }
-    (void) ok;  // a cancelled growing keeps what it has
+    if (ok && (dropped || parameters.refine_transforms))
+      grow (context, progress, 0.5, 0.9);  // a cancelled growing keeps what it has
   }
   const std::vector<float> residuals = growing_detail::pointResiduals (context);
 

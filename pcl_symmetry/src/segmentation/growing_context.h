@@ -30,6 +30,8 @@ struct GrowInstance
   Eigen::Affine3f to_urshape = Eigen::Affine3f::Identity ();
   /** Seed points (indices into Context::points). */
   std::vector<int> seeds;
+  /** false once the seed-support check dropped it (or its set): it grows no more. */
+  bool active = true;
 };
 
 /** One instance set: its instances' indices into Context::instances. */

@@ -117,8 +117,9 @@ growPointWise (Context& context, const GrowingProgress& progress)
 
   std::priority_queue<Entry, std::vector<Entry>, Later> queue;
   for (std::size_t a = 0; a < context.instances.size (); ++a)
-    for (const int s : context.instances[a].seeds)
-      queue.push (Entry{0.0f, static_cast<int> (a), s, s});
+    if (context.instances[a].active)
+      for (const int s : context.instances[a].seeds)
+        queue.push (Entry{0.0f, static_cast<int> (a), s, s});
 
   // Per point: the last instance that tested it (a point is tested once per instance).
   std::vector<int> tested (points.size (), kUnlabelled);

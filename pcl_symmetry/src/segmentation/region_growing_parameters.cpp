@@ -74,6 +74,8 @@ checkParameters (const RegionGrowingParameters& p)
   checkLength ("cell_size", p.cell_size);
   checkShare ("outlier_share", p.outlier_share);
   checkShare ("hole_share", p.hole_share);
+  if (!(p.min_seed_support >= 0.0 && p.min_seed_support <= 1.0))
+    fail ("min_seed_support", "must be in [0, 1]", p.min_seed_support);
   if (p.min_hole_points < 3)
     fail ("min_hole_points", "must be >= 3 (a plane needs 3 points)", p.min_hole_points);
 }

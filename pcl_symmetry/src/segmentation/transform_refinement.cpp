@@ -117,6 +117,8 @@ refineTransforms (Context& context)
   const std::size_t min_points = std::max<std::size_t> (context.parameters.refine_min_points, 10);
   std::vector<std::pair<int, int>> jobs;  // (reference, instance)
   for (const GrowSet& set : context.sets) {
+    if (set.members.size () < 2)
+      continue;
     const int reference = set.members.front ();
     if (region[static_cast<std::size_t> (reference)].size () < min_points)
       continue;

@@ -30,6 +30,13 @@ struct PCL_SYMMETRY_EXPORT KeypointParameters
     * than SlippageKeypoint's own 8) gives the generated 250k-point facade 247 keypoints
     * instead of 149 (with min_measure 0.002), which the matcher needs to see each window. */
   double spacing_factor = 4.0;
+  /** "keypoints.extent_factor": eps_1 is at least this fraction of the bounding-box diagonal
+    * (when smallest_scale is 0; 0 turns it off). With eps_1 tied to the spacing alone the
+    * keypoint scales shrink as the density grows: the generated facade gets 253 keypoints at
+    * 250k points, 980 at 1M and 21,316 at 4M, and matching fails at 1M and takes 84 s at 4M.
+    * 1/230 keeps eps_1 at the facade's 250k value (0.104 m) at every density; on sparser
+    * scans the spacing rule decides. */
+  double extent_factor = 1.0 / 230.0;
   /** "keypoints.number_of_scales": eps_1 .. eps_k, doubling. */
   int number_of_scales = 4;
   /** "keypoints.min_measure": smallest uniqueness of a keypoint. 0.002 (SlippageKeypoint's

@@ -65,7 +65,8 @@ struct PCL_SYMMETRY_EXPORT RegionGrowingParameters
     * noise. */
   double mls_sigma = 0.0;
 
-  /** Grid cell edge (grid growing). 0 = 2 x spacing. r_comp is 2 x its diagonal. */
+  /** Grid cell edge (grid growing). 0 = 3 x spacing (2 x took 3x as long on the 1M-point
+    * facade for the same regions). r_comp is 2 x its diagonal. */
   double cell_size = 0.0;
 
   /** Share of the other instances that may disagree (a mismatch) and the point or cell is
@@ -80,6 +81,13 @@ struct PCL_SYMMETRY_EXPORT RegionGrowingParameters
   /** A comparison sphere (grid) or MLS neighbourhood (point-wise) with fewer points is a
     * hole. */
   int min_hole_points = 6;
+
+  /** Verification of the discrete matches (ch. 2.5: the growing checks that the data supports
+    * the feature pattern): after the first pass an instance keeps its region only when at
+    * least this share of its seed points (its features) joined it, in [0, 1]. The features sit
+    * where instances are distinctive, so an accidental feature match whose instances share
+    * only a plane or wall around them fails here. 0 disables the check. */
+  double min_seed_support = 0.5;
 
   /** Re-estimate every instance's transform with ICP once its region has grown (ch. 2.5,
     * "Improving the accuracy"), then grow again with the refined transforms. */
@@ -112,8 +120,10 @@ struct PCL_SYMMETRY_EXPORT GrowingStatistics
   std::size_t holes = 0;
   /** Points labelled with an instance. */
   std::size_t points_covered = 0;
-  /** Growing passes run (2 with transform refinement). */
+  /** Growing passes run (2 with transform refinement or dropped instances). */
   int passes = 0;
+  /** Instances dropped by the seed-support check. */
+  std::size_t unsupported_instances = 0;
 };
 
 } // namespace pcl_symmetry
