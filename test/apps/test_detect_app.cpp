@@ -8,6 +8,7 @@
 #include <pcl_symmetry/io/detection_output.h>
 #include <pcl_symmetry/io/scan_io.h>
 
+#include "support/app_run.h"
 #include "support/temp_dir.h"
 
 #include <gtest/gtest.h>
@@ -26,6 +27,11 @@
 #include <vector>
 
 namespace fs = std::filesystem;
+using pcl_symmetry::test::AppRun;
+using pcl_symmetry::test::pcdPoints;
+using pcl_symmetry::test::readBytes;
+using pcl_symmetry::test::runCommand;
+using pcl_symmetry::test::shellQuoted;
 using pcl_symmetry::test::TempDir;
 
 namespace {
@@ -36,31 +42,6 @@ std::string app_path;
 /** The points of the small successful runs (the relief then has about 160 points a glyph). */
 constexpr std::size_t kDemoPoints = 30000;
 
-struct AppRun
-{
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string
-shellQuoted (const std::string& text)
-{
-  std::string result = "'";
-  for (const char c : text)
-    result += (c == '\'') ? std::string ("'\\''") : std::string (1, c);
-  return result + "'";
-}
-
-std::string
-readBytes (const std::string& path)
-{
-  std::ifstream file (path, std::ios::binary);
-  std::ostringstream contents;
-  contents << file.rdbuf ();
-  return contents.str ();
-}
-
 void
 writeBytes (const std::string& path, const std::string& contents)
 {
@@ -68,21 +49,11 @@ writeBytes (const std::string& path, const std::string& contents)
   file << contents;
 }
 
-/** Run the app with \a arguments (already quoted), stdin from /dev/null, capturing stdout and
-  * stderr in files of \a capture_dir. */
+/** Run the app with \a arguments (already quoted), capturing its output in \a capture_dir. */
 AppRun
 runApp (const std::string& arguments, const std::string& capture_dir)
 {
-  const std::string out = (fs::path (capture_dir) / "stdout.txt").string ();
-  const std::string err = (fs::path (capture_dir) / "stderr.txt").string ();
-  const std::string command = shellQuoted (app_path) + " " + arguments + " < /dev/null > " +
-                              shellQuoted (out) + " 2> " + shellQuoted (err);
-  const int status = std::system (command.c_str ());
-  AppRun run;
-  run.exit_code = (status != -1 && WIFEXITED (status)) ? WEXITSTATUS (status) : -1;
-  run.out = readBytes (out);
-  run.err = readBytes (err);
-  return run;
+  return runCommand (shellQuoted (app_path) + " " + arguments, capture_dir);
 }
 
 /** Regular files under \a dir (recursively), relative, sorted; empty when it does not exist. */
@@ -100,15 +71,6 @@ filesUnder (const std::string& dir)
   return names;
 }
 
-std::size_t
-pcdPoints (const std::string& path)
-{
-  pcl::PCLPointCloud2 header;
-  pcl::PCDReader reader;
-  if (reader.readHeader (path, header) != 0)
-    return static_cast<std::size_t> (-1);
-  return static_cast<std::size_t> (header.width) * header.height;
-}
 
 /** One scratch folder per test: capture/ for the app's output streams, the rest for input
   * and output. */

@@ -4,6 +4,7 @@
   * result of another cloud, a missing residuals.ply, no display and bad command lines give
   * one-line errors. The screenshot tests skip when xvfb-run is not installed. */
 
+#include "support/app_run.h"
 #include "support/temp_dir.h"
 
 #include <gtest/gtest.h>
@@ -31,6 +32,11 @@
 #include <vector>
 
 namespace fs = std::filesystem;
+using pcl_symmetry::test::AppRun;
+using pcl_symmetry::test::pcdPoints;
+using pcl_symmetry::test::readBytes;
+using pcl_symmetry::test::runCommand;
+using pcl_symmetry::test::shellQuoted;
 using pcl_symmetry::test::TempDir;
 
 namespace {
@@ -41,48 +47,6 @@ std::string detect_path;
 
 /** The points of the demo facade the result is computed on. */
 constexpr int kDemoPoints = 60000;
-
-struct AppRun
-{
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string
-shellQuoted (const std::string& text)
-{
-  std::string result = "'";
-  for (const char c : text)
-    result += (c == '\'') ? std::string ("'\\''") : std::string (1, c);
-  return result + "'";
-}
-
-std::string
-readBytes (const std::string& path)
-{
-  std::ifstream file (path, std::ios::binary);
-  std::ostringstream contents;
-  contents << file.rdbuf ();
-  return contents.str ();
-}
-
-/** Run \a command (a shell command line) with stdin from /dev/null, capturing stdout and
-  * stderr in files of \a capture_dir. */
-AppRun
-runCommand (const std::string& command, const std::string& capture_dir)
-{
-  const std::string out = (fs::path (capture_dir) / "stdout.txt").string ();
-  const std::string err = (fs::path (capture_dir) / "stderr.txt").string ();
-  const std::string line =
-      command + " < /dev/null > " + shellQuoted (out) + " 2> " + shellQuoted (err);
-  const int status = std::system (line.c_str ());
-  AppRun run;
-  run.exit_code = (status != -1 && WIFEXITED (status)) ? WEXITSTATUS (status) : -1;
-  run.out = readBytes (out);
-  run.err = readBytes (err);
-  return run;
-}
 
 /** \return true when an executable \a name is on the PATH. */
 bool
@@ -97,15 +61,6 @@ onPath (const std::string& name)
   return false;
 }
 
-std::size_t
-pcdPoints (const std::string& path)
-{
-  pcl::PCLPointCloud2 header;
-  pcl::PCDReader reader;
-  if (reader.readHeader (path, header) != 0)
-    return static_cast<std::size_t> (-1);
-  return static_cast<std::size_t> (header.width) * header.height;
-}
 
 /** Width and height from the IHDR chunk, which must follow the PNG signature. */
 bool
