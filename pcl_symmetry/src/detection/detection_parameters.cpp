@@ -1,6 +1,6 @@
 #include <pcl_symmetry/common/errors.h>
 #include <pcl_symmetry/detection/detection_parameters.h>
-#include <pcl_symmetry/segmentation/symmetric_region_growing.h>
+#include <pcl_symmetry/segmentation/region_growing_parameters.h>
 
 #include <cmath>
 #include <sstream>

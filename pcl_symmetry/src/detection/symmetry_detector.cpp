@@ -237,6 +237,7 @@ SymmetryDetector::detect (const Scan& scan) const
   growing.setInputCloud (cloud);
   growing.setInputNormals (normals);
   growing.setParameters (p.growing);
+  growing.setNumberOfThreads (static_cast<int> (threads));
   growing.setSymmetry (matched, keypoint_points);
   growing.setProgressCallback ([&] (double f) {
     report ("growing", f);
@@ -269,13 +270,15 @@ SymmetryDetector::detect (const Scan& scan) const
     symmetry.timings_ms[t.first] = t.second;
   const GrowingStatistics& g = result.resolved.growing;
   symmetry.parameters["seed"] = static_cast<std::int64_t> (p.seed);
-  symmetry.parameters["spacing"] = g.spacing;
+  symmetry.parameters["spacing"] = result.resolved.spacing;
   symmetry.parameters["noise"] = g.noise;
   symmetry.parameters["keypoints.count"] = static_cast<std::int64_t> (result.keypoints.size ());
   symmetry.parameters["matching.allow_reflections"] = p.matching.allow_reflections;
   symmetry.parameters["growing.method"] = toString (g.method);
   symmetry.parameters["growing.distance_tolerance"] = g.distance_tolerance;
-  symmetry.parameters["growing.normal_tolerance_deg"] = p.growing.normal_tolerance_deg;
+  symmetry.parameters["growing.normal_tolerance_deg"] = g.method == GrowingMethod::point_wise
+                                                           ? p.growing.point_normal_tolerance_deg
+                                                           : p.growing.normal_tolerance_deg;
   symmetry.parameters["growing.cell_size"] = g.cell_size;
   symmetry.parameters["growing.mls_sigma"] = g.mls_sigma;
   return result;

@@ -116,7 +116,7 @@ viewCell (const Context& context, const GrowSet& set, const Eigen::Vector3i& cel
     CellView& view = views[m];
     const Eigen::Vector3f image = instance.from_urshape * centre;
     // The comparison sphere S_comp: its kFitPoints points nearest the centre support the plane.
-    context.tree.nearestKSearch (image, kFitPoints, scratch);
+    context.tree.nearestKSearch (image, std::max<std::size_t> (kFitPoints, static_cast<std::size_t> (context.parameters.min_hole_points)), scratch);
     std::size_t inside = 0;
     while (inside < scratch.size () && scratch[inside].second <= fit_radius2)
       ++inside;
@@ -187,7 +187,7 @@ growOnGrid (Context& context, const GrowingProgress& progress)
       batch.push_back (e);
     }
     views.resize (batch.size ());
-#pragma omp parallel
+#pragma omp parallel num_threads (context.threads)
     {
       std::vector<PointKdTree::Match> scratch;
 #pragma omp for schedule(dynamic, 4)

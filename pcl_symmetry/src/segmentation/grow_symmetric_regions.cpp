@@ -8,10 +8,16 @@
 #include <pcl_symmetry/features/point_spacing.h>
 #include <pcl_symmetry/segmentation/symmetric_region_growing.h>
 
+#include <pcl/console/print.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 namespace pcl_symmetry {
 
@@ -35,6 +41,17 @@ deriveTolerances (Context& context)
                                                     : std::max (2.0 * s.spacing, 4.0 * s.noise);
   s.mls_sigma = p.mls_sigma > 0.0 ? p.mls_sigma : 2.0 * s.spacing + 2.0 * s.noise;
   s.cell_size = p.cell_size > 0.0 ? p.cell_size : 3.0 * s.spacing;
+  // Grid cells are keyed by 21-bit coordinates: keep the extent within 2^19 cells.
+  const auto& points = *context.points;
+  if (!points.empty ()) {
+    Eigen::Vector3f lo = points.front (), hi = points.front ();
+    for (const auto& q : points) {
+      lo = lo.cwiseMin (q);
+      hi = hi.cwiseMax (q);
+    }
+    const double extent = std::max ((hi - lo).maxCoeff (), hi.cwiseAbs ().maxCoeff () + lo.cwiseAbs ().maxCoeff ());
+    s.cell_size = std::max (s.cell_size, extent / static_cast<double> (1 << 19));
+  }
   auto& t = context.tolerances;
   t.distance = static_cast<float> (s.distance_tolerance);
   t.normal_cos = static_cast<float> (std::cos (p.normal_tolerance_deg * kPi / 180.0));
@@ -144,10 +161,12 @@ growSymmetricRegions (const GrowingInput& input, const SymmetrySet& seeds,
     context.statistics.method = input.points.size () <= parameters.grid_threshold ? GrowingMethod::point_wise
                                                                                  : GrowingMethod::grid;
 
-  bool normals_ok = input.normals.size () == input.points.size ();
-  for (std::size_t i = 0; normals_ok && i < input.normals.size (); ++i)
-    normals_ok = input.normals[i].allFinite () && input.normals[i].squaredNorm () > 0.5f;
-  context.normals = normals_ok ? input.normals : growing_detail::estimateNormals (context.tree, parameters.neighbours);
+#ifdef _OPENMP
+  context.threads = input.threads > 0 ? input.threads : omp_get_max_threads ();
+#endif
+  if (input.normals.size () == input.points.size ())
+    context.normals = input.normals;
+  growing_detail::repairNormals (context.tree, parameters.neighbours, context.threads, context.normals);
 
   std::vector<int> cloud_to_internal (input.cloud_size, -1);
   for (std::size_t i = 0; i < input.cloud_indices.size (); ++i) {
@@ -167,7 +186,7 @@ growSymmetricRegions (const GrowingInput& input, const SymmetrySet& seeds,
     for (std::size_t i = 0; i < set.instances.size (); ++i) {
       GrowInstance instance;
       instance.set = static_cast<int> (context.sets.size ());
-      instance.member = static_cast<int> (i);
+      instance.given = set.instances[i].transform;
       instance.from_urshape = Eigen::Affine3f (set.instances[i].transform.cast<float> ());
       growing_detail::updateInverse (instance);
       instance.seeds = seedPoints (set.instances[i], feature_points, cloud_to_internal);
@@ -179,6 +198,8 @@ growSymmetricRegions (const GrowingInput& input, const SymmetrySet& seeds,
   }
   context.labels.assign (input.points.size (), kUnlabelled);
 
+  if (context.instances.empty ())
+    PCL_DEBUG ("[pcl_symmetry::growSymmetricRegions] no instance set with two instances to grow\n");
   if (!context.instances.empty () && input.points.size () >= 3) {
     const bool ok = grow (context, progress, 0.0, 0.45);
     const bool dropped = ok && dropUnsupported (context);
@@ -203,8 +224,10 @@ growSymmetricRegions (const GrowingInput& input, const SymmetrySet& seeds,
     }
   for (std::size_t k = 0; k < context.instances.size (); ++k) {
     Instance& instance = result.instance_sets[origin[k].first].instances[origin[k].second];
-    instance.transform = context.instances[k].from_urshape.matrix ().cast<double> ();
-    instance.transform.row (3) << 0.0, 0.0, 0.0, 1.0;
+    if (context.instances[k].refined) {
+      instance.transform = context.instances[k].from_urshape.matrix ().cast<double> ();
+      instance.transform.row (3) << 0.0, 0.0, 0.0, 1.0;
+    }
     for (const int p : regions[k]) {
       const int cloud_index = input.cloud_indices[static_cast<std::size_t> (p)];
       instance.point_indices.push_back (cloud_index);

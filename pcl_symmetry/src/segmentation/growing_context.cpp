@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace pcl_symmetry {
 namespace growing_detail {
@@ -52,27 +53,31 @@ accept (int matches, int mismatches, int holes, const RegionGrowingParameters& p
   return static_cast<double> (holes) <= parameters.hole_share * others + 1e-9;
 }
 
-std::vector<Eigen::Vector3f>
-estimateNormals (const PointKdTree& tree, int k)
+void
+repairNormals (const PointKdTree& tree, int k, int threads, std::vector<Eigen::Vector3f>& normals)
 {
   const auto& points = tree.points ();
-  std::vector<Eigen::Vector3f> normals (points.size (), Eigen::Vector3f::UnitZ ());
+  normals.resize (points.size (), Eigen::Vector3f::Constant (std::numeric_limits<float>::quiet_NaN ()));
   const long n = static_cast<long> (points.size ());
-#pragma omp parallel
+#pragma omp parallel num_threads (threads)
   {
     std::vector<PointKdTree::Match> found;
 #pragma omp for schedule(static)
     for (long i = 0; i < n; ++i) {
+      Eigen::Vector3f& normal = normals[static_cast<std::size_t> (i)];
+      if (normal.allFinite () && normal.squaredNorm () > 0.25f) {
+        normal.normalize ();
+        continue;
+      }
+      normal = Eigen::Vector3f::UnitZ ();
       tree.nearestKSearch (points[static_cast<std::size_t> (i)],
                            static_cast<std::size_t> (std::max (k, 3)), found);
       if (found.size () < 3)
         continue;
       float distance = 0.0f;
-      fitPlane (points, found, points[static_cast<std::size_t> (i)],
-                normals[static_cast<std::size_t> (i)], distance);
+      fitPlane (points, found, points[static_cast<std::size_t> (i)], normal, distance);
     }
   }
-  return normals;
 }
 
 double

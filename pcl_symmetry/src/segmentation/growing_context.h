@@ -22,9 +22,8 @@ constexpr int kUnlabelled = -1;
 /** One instance being grown. Transforms are in the cloud's (local) frame. */
 struct GrowInstance
 {
-  /** Index of its set in Context::sets and its position in that set. */
+  /** Index of its set in Context::sets. */
   int set = 0;
-  int member = 0;
   /** Urshape -> instance, and its inverse. */
   Eigen::Affine3f from_urshape = Eigen::Affine3f::Identity ();
   Eigen::Affine3f to_urshape = Eigen::Affine3f::Identity ();
@@ -32,6 +31,9 @@ struct GrowInstance
   std::vector<int> seeds;
   /** false once the seed-support check dropped it (or its set): it grows no more. */
   bool active = true;
+  /** The transform as given (double), kept exactly unless ICP refined it. */
+  Eigen::Matrix4d given = Eigen::Matrix4d::Identity ();
+  bool refined = false;
 };
 
 /** One instance set: its instances' indices into Context::instances. */
@@ -59,6 +61,8 @@ struct Context
   /** Unit normals parallel to points (estimated where the input had none). */
   std::vector<Eigen::Vector3f> normals;
   PointKdTree tree;
+  /** OpenMP threads of every parallel loop (>= 1). */
+  int threads = 1;
   RegionGrowingParameters parameters;
   Tolerances tolerances;
   GrowingStatistics statistics;
@@ -96,10 +100,11 @@ enum class Comparison
 bool
 accept (int matches, int mismatches, int holes, const RegionGrowingParameters& parameters);
 
-/** \brief Unit normals by PCA of the \a k nearest neighbours of every point (oriented
-  * arbitrarily, parallel over points). */
-std::vector<Eigen::Vector3f>
-estimateNormals (const PointKdTree& tree, int k);
+/** \brief Make \a normals usable: resized to the points, valid entries normalised, and
+  * entries that are missing, not finite or near zero replaced by the PCA normal of the \a k
+  * nearest neighbours (oriented arbitrarily). Parallel over points with \a threads threads. */
+void
+repairNormals (const PointKdTree& tree, int k, int threads, std::vector<Eigen::Vector3f>& normals);
 
 /** \brief Noise estimate: the median distance of a sampled point to the plane of its
   * \a k nearest neighbours (at most \a samples points at a fixed stride). */

@@ -72,16 +72,22 @@ MlsProjector::project (const Eigen::Vector3f& query,
     rhs.head (terms) += w * h * basis.head (terms);
   }
   Eigen::Matrix<double, 6, 1> c = Eigen::Matrix<double, 6, 1>::Zero ();
-  const Eigen::LDLT<Eigen::MatrixXd> solver (normal_matrix.topLeftCorner (terms, terms));
-  if (solver.info () == Eigen::Success) {
-    c.head (terms) = solver.solve (rhs.head (terms));
-    if (!c.allFinite ())
-      c.setZero ();
+  if (quadratic) {
+    const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> solver (normal_matrix);
+    if (solver.info () == Eigen::Success)
+      c = solver.solve (rhs);
   }
+  else {
+    const Eigen::LDLT<Eigen::Matrix3d> solver (normal_matrix.topLeftCorner<3, 3> ());
+    if (solver.info () == Eigen::Success)
+      c.head<3> () = solver.solve (rhs.head<3> ());
+  }
+  if (!c.allFinite ())
+    c.setZero ();
 
   // The query in the frame: (u, v, w) relative to the centroid.
   const Eigen::Vector3d q = -mean;
-  const double u = q.dot (e1), v = q.dot (e2), w = q.dot (n);
+  const double u = q.dot (e1), v = q.dot (e2);
   const double h = c[0] + c[1] * u + c[2] * v + c[3] * u * u + c[4] * u * v + c[5] * v * v;
   const double hu = c[1] + 2.0 * c[3] * u + c[4] * v;
   const double hv = c[2] + c[4] * u + 2.0 * c[5] * v;
@@ -89,7 +95,6 @@ MlsProjector::project (const Eigen::Vector3f& query,
   out.valid = true;
   out.position = query + on_surface.cast<float> ();
   out.normal = (n - hu * e1 - hv * e2).normalized ().cast<float> ();
-  out.distance = static_cast<float> (std::abs (w - h));
   return out;
 }
 

@@ -22,8 +22,6 @@ struct SurfaceSample
   /** The projected point and the surface normal there (unit, sign arbitrary). */
   Eigen::Vector3f position = Eigen::Vector3f::Zero ();
   Eigen::Vector3f normal = Eigen::Vector3f::Zero ();
-  /** Distance from the query to the surface (metres). */
-  float distance = 0.0f;
 };
 
 /** \brief Projects points onto the MLS surface of a point set. Thread safe (const); each thread

@@ -20,7 +20,7 @@ pointResiduals (const Context& context)
   const float reach2 = 4.0f * context.tolerances.distance * context.tolerances.distance +
                        context.tolerances.cell_size * context.tolerances.cell_size;
   const long n = static_cast<long> (points.size ());
-#pragma omp parallel
+#pragma omp parallel num_threads (context.threads)
   {
     std::vector<PointKdTree::Match> found;
     std::vector<float> values;

@@ -44,12 +44,12 @@ struct Later
 
 /** kNN graph of the data: k neighbours per point (excluding itself), -1 padded. */
 std::vector<int>
-neighbourGraph (const PointKdTree& tree, int k)
+neighbourGraph (const PointKdTree& tree, int k, int threads)
 {
   const auto& points = tree.points ();
   std::vector<int> graph (points.size () * static_cast<std::size_t> (k), -1);
   const long n = static_cast<long> (points.size ());
-#pragma omp parallel
+#pragma omp parallel num_threads (threads)
   {
     std::vector<PointKdTree::Match> found;
 #pragma omp for schedule(static)
@@ -111,8 +111,9 @@ growPointWise (Context& context, const GrowingProgress& progress)
 {
   const auto& points = *context.points;
   const int k = context.parameters.neighbours;
-  const std::vector<int> graph = neighbourGraph (context.tree, k);
-  const MlsProjector mls (context.tree, context.tolerances.mls_sigma, 24,
+  const std::vector<int> graph = neighbourGraph (context.tree, k, context.threads);
+  const MlsProjector mls (context.tree, context.tolerances.mls_sigma,
+                          std::max (24, context.parameters.min_hole_points),
                           context.parameters.min_hole_points);
 
   std::priority_queue<Entry, std::vector<Entry>, Later> queue;
@@ -121,7 +122,8 @@ growPointWise (Context& context, const GrowingProgress& progress)
       for (const int s : context.instances[a].seeds)
         queue.push (Entry{0.0f, static_cast<int> (a), s, s});
 
-  // Per point: the last instance that tested it (a point is tested once per instance).
+  // Per point: the last instance that tested it, so that the copies of a point queued by one
+  // instance's front are tested once (a point reached by A, then B, then A is tested again).
   std::vector<int> tested (points.size (), kUnlabelled);
   std::vector<Entry> batch;
   std::vector<char> verdict;
@@ -140,7 +142,7 @@ growPointWise (Context& context, const GrowingProgress& progress)
     }
     verdict.assign (batch.size (), 0);
     std::vector<GrowingStatistics> counts;
-#pragma omp parallel
+#pragma omp parallel num_threads (context.threads)
     {
       std::vector<PointKdTree::Match> scratch;
       GrowingStatistics local;

@@ -1,6 +1,5 @@
 #include <pcl_symmetry/common/errors.h>
 #include <pcl_symmetry/segmentation/region_growing_parameters.h>
-#include <pcl_symmetry/segmentation/symmetric_region_growing.h>
 
 #include <cmath>
 #include <sstream>
@@ -76,8 +75,8 @@ checkParameters (const RegionGrowingParameters& p)
   checkShare ("hole_share", p.hole_share);
   if (!(p.min_seed_support >= 0.0 && p.min_seed_support <= 1.0))
     fail ("min_seed_support", "must be in [0, 1]", p.min_seed_support);
-  if (p.min_hole_points < 3)
-    fail ("min_hole_points", "must be >= 3 (a plane needs 3 points)", p.min_hole_points);
+  if (p.min_hole_points < 3 || p.min_hole_points > 100)
+    fail ("min_hole_points", "must be in [3, 100] (a plane needs 3 points)", p.min_hole_points);
 }
 
 } // namespace pcl_symmetry

@@ -128,19 +128,31 @@ refineTransforms (Context& context)
   }
   std::vector<Eigen::Affine3f> refined (jobs.size (), Eigen::Affine3f::Identity ());
   std::vector<char> improved (jobs.size (), 0);
-#pragma omp parallel for schedule(dynamic, 1)
+#pragma omp parallel for schedule(dynamic, 1) num_threads (context.threads)
   for (long j = 0; j < static_cast<long> (jobs.size ()); ++j) {
     const int reference = jobs[static_cast<std::size_t> (j)].first;
     const int instance = jobs[static_cast<std::size_t> (j)].second;
     bool ok = false;
+    const Eigen::Affine3f map = context.relative (reference, instance);
     const Eigen::Affine3f correction =
         alignRegion (context, subsample (region[static_cast<std::size_t> (reference)], kMaxSourcePoints),
-                     subsample (region[static_cast<std::size_t> (instance)], kMaxTargetPoints),
-                     context.relative (reference, instance), ok);
-    // A correction beyond the tolerances would mean ICP slid onto other geometry.
+                     subsample (region[static_cast<std::size_t> (instance)], kMaxTargetPoints), map, ok);
+    // A correction that moves the region by more than the tolerance would mean ICP slid onto
+    // other geometry: measured as the displacement of the region's centre plus the rotation's
+    // sweep over the region's radius, so that it does not depend on where the origin is.
+    const std::vector<int>& source = region[static_cast<std::size_t> (reference)];
+    if (!ok)
+      continue;
+    Eigen::Vector3f centre = Eigen::Vector3f::Zero ();
+    for (const int p : source)
+      centre += map * (*context.points)[static_cast<std::size_t> (p)];
+    centre /= static_cast<float> (source.size ());
+    float radius = 0.0f;
+    for (const int p : source)
+      radius = std::max (radius, (map * (*context.points)[static_cast<std::size_t> (p)] - centre).norm ());
     const Eigen::AngleAxisf angle (correction.linear ());
-    if (!ok || correction.translation ().norm () > 2.0f * context.tolerances.distance ||
-        std::abs (angle.angle ()) > 0.05f)
+    const float sweep = (correction * centre - centre).norm () + std::abs (angle.angle ()) * radius;
+    if (sweep > 2.0f * context.tolerances.distance)
       continue;
     refined[static_cast<std::size_t> (j)] = correction * context.instances[static_cast<std::size_t> (instance)].from_urshape;
     improved[static_cast<std::size_t> (j)] = 1;
@@ -149,6 +161,7 @@ refineTransforms (Context& context)
     if (improved[j]) {
       GrowInstance& instance = context.instances[static_cast<std::size_t> (jobs[j].second)];
       instance.from_urshape = refined[j];
+      instance.refined = true;
       updateInverse (instance);
     }
 }

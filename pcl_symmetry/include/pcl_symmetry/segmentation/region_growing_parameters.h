@@ -69,8 +69,9 @@ struct PCL_SYMMETRY_EXPORT RegionGrowingParameters
     * facade for the same regions). r_comp is 2 x its diagonal. */
   double cell_size = 0.0;
 
-  /** Share of the other instances that may disagree (a mismatch) and the point or cell is
-    * still accepted (ch. 2.6: 20 %), in [0, 1). */
+  /** Share of the other instances with data there that may disagree (a mismatch; on the grid
+    * also a cell taken by another instance) and the point or cell is still accepted (ch. 2.6:
+    * 20 %), in [0, 1). */
   double outlier_share = 0.2;
 
   /** Share of the other instances that may have no data at the image (a hole: an occlusion
@@ -79,7 +80,7 @@ struct PCL_SYMMETRY_EXPORT RegionGrowingParameters
   double hole_share = 0.5;
 
   /** A comparison sphere (grid) or MLS neighbourhood (point-wise) with fewer points is a
-    * hole. */
+    * hole (in [3, 100]; the fits use the max (32, this) and max (24, this) nearest points). */
   int min_hole_points = 6;
 
   /** Verification of the discrete matches (ch. 2.5: the growing checks that the data supports
@@ -102,6 +103,11 @@ struct PCL_SYMMETRY_EXPORT RegionGrowingParameters
   std::size_t min_instance_points = 1;
 };
 
+/** \throws ParameterError naming the first impossible field of \a parameters
+  * ("growing.outlier_share: must be in [0, 1), got 1.5"). */
+PCL_SYMMETRY_EXPORT void
+checkParameters (const RegionGrowingParameters& parameters);
+
 /** \brief What the growing derived and did (getStatistics ()). */
 struct PCL_SYMMETRY_EXPORT GrowingStatistics
 {
@@ -114,7 +120,9 @@ struct PCL_SYMMETRY_EXPORT GrowingStatistics
   double mls_sigma = 0.0;
   double cell_size = 0.0;
   GrowingMethod method = GrowingMethod::automatic;
-  /** Points or cells accepted, rejected (mismatch or collision), and decided as holes. */
+  /** Decisions over all passes: points or cells accepted and rejected (a mismatch, a
+    * collision with another instance, or, on the grid, a cell empty in every instance);
+    * holes counts the accepted ones at which some other instance had no data. */
   std::size_t accepted = 0;
   std::size_t rejected = 0;
   std::size_t holes = 0;

@@ -26,6 +26,8 @@ struct PCL_SYMMETRY_EXPORT GrowingInput
   std::vector<Eigen::Vector3f> normals;
   /** Size of the user's cloud (for per-point outputs). */
   std::size_t cloud_size = 0;
+  /** OpenMP threads (0 = OpenMP's default). The result does not depend on it. */
+  int threads = 0;
 };
 
 /** \brief The output of the growing core. */
@@ -134,18 +136,25 @@ public:
   {
     parameters_.method = method;
   }
-  /** Neighbours of the kNN graph (>= 1). */
+  /** Neighbours of the kNN graph (in [1, 100]). */
   void
   setNumberOfNeighbours (int k);
   /** Distance tolerance (metres, >= 0; 0 = derived). */
   void
   setDistanceTolerance (double tolerance);
-  /** Normal tolerance (degrees, in (0, 90]). */
+  /** Grid growing's normal tolerance between fitted planes (degrees, in (0, 90]). */
   void
   setNormalTolerance (double degrees);
+  /** Point-wise growing's normal tolerance between MLS normals (degrees, in (0, 90]). */
+  void
+  setPointNormalTolerance (double degrees);
   /** Grid cell edge (metres, >= 0; 0 = derived). */
   void
   setCellSize (double size);
+
+  /** OpenMP threads (>= 0; 0 = OpenMP's default). Results do not depend on it. */
+  void
+  setNumberOfThreads (int threads);
 
   void
   setProgressCallback (GrowingProgress progress)
@@ -187,12 +196,9 @@ private:
   std::vector<int> feature_points_;
   RegionGrowingParameters parameters_;
   GrowingProgress progress_;
+  int threads_ = 0;
   GrowingOutput output_;
 };
-
-/** \throws ParameterError naming the first impossible field of \a parameters. */
-PCL_SYMMETRY_EXPORT void
-checkParameters (const RegionGrowingParameters& parameters);
 
 } // namespace pcl_symmetry
 

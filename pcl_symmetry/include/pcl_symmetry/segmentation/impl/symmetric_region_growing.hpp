@@ -48,6 +48,25 @@ SymmetricRegionGrowing<PointT, NormalT>::setNormalTolerance (double degrees)
 
 template <typename PointT, typename NormalT>
 void
+SymmetricRegionGrowing<PointT, NormalT>::setPointNormalTolerance (double degrees)
+{
+  RegionGrowingParameters p = parameters_;
+  p.point_normal_tolerance_deg = degrees;
+  setParameters (p);
+}
+
+template <typename PointT, typename NormalT>
+void
+SymmetricRegionGrowing<PointT, NormalT>::setNumberOfThreads (int threads)
+{
+  if (threads < 0)
+    throw ParameterError ("SymmetricRegionGrowing::setNumberOfThreads: must be >= 0, got " +
+                          std::to_string (threads));
+  threads_ = threads;
+}
+
+template <typename PointT, typename NormalT>
+void
 SymmetricRegionGrowing<PointT, NormalT>::setCellSize (double size)
 {
   RegionGrowingParameters p = parameters_;
@@ -62,7 +81,8 @@ SymmetricRegionGrowing<PointT, NormalT>::extract (std::vector<pcl::PointIndices>
   regions.clear ();
   output_ = GrowingOutput ();
   if (!this->initCompute ()) {
-    PCL_ERROR ("[pcl_symmetry::SymmetricRegionGrowing::extract] no input cloud set\n");
+    PCL_ERROR ("[pcl_symmetry::SymmetricRegionGrowing::extract] no input cloud, or indices "
+               "outside it\n");
     return;
   }
   if (input_->empty ()) {
@@ -78,6 +98,7 @@ SymmetricRegionGrowing<PointT, NormalT>::extract (std::vector<pcl::PointIndices>
   }
   GrowingInput input;
   input.cloud_size = input_->size ();
+  input.threads = threads_;
   input.points.reserve (indices_->size ());
   for (const auto index : *indices_) {
     const PointT& p = (*input_)[index];
@@ -90,11 +111,23 @@ SymmetricRegionGrowing<PointT, NormalT>::extract (std::vector<pcl::PointIndices>
       input.normals.emplace_back (n.normal_x, n.normal_y, n.normal_z);
     }
   }
+  if (input.points.size () < 3) {
+    PCL_ERROR ("[pcl_symmetry::SymmetricRegionGrowing::extract] %zu finite points; growing needs "
+               "at least 3\n", input.points.size ());
+    this->deinitCompute ();
+    return;
+  }
   try {
     output_ = growSymmetricRegions (input, seeds_, feature_points_, parameters_, progress_);
   }
   catch (const std::exception& e) {
     PCL_ERROR ("[pcl_symmetry::SymmetricRegionGrowing::extract] %s\n", e.what ());
+    output_ = GrowingOutput ();
+    this->deinitCompute ();
+    return;
+  }
+  catch (...) {
+    PCL_ERROR ("[pcl_symmetry::SymmetricRegionGrowing::extract] unknown failure\n");
     output_ = GrowingOutput ();
     this->deinitCompute ();
     return;
