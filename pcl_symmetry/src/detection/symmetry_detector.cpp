@@ -76,15 +76,15 @@ viewpointOf (const Cloud& cloud)
   return centroid.head<3> () + 2.0f * (hi - lo).head<3> ().norm () * axis;
 }
 
-/** Median nearest-neighbour spacing of the cloud (metres; 0 for fewer than 2 points). */
-double
-spacingOf (const Cloud& cloud)
+/** A kd-tree over the cloud's points, in order (shared by the spacing and the growing). */
+std::shared_ptr<const PointKdTree>
+treeOf (const Cloud& cloud)
 {
   std::vector<Eigen::Vector3f> points;
   points.reserve (cloud.size ());
   for (const auto& q : cloud)
     points.emplace_back (q.x, q.y, q.z);
-  return medianPointSpacing (PointKdTree (std::move (points)));
+  return std::make_shared<const PointKdTree> (std::move (points));
 }
 
 } // namespace
@@ -153,7 +153,8 @@ SymmetryDetector::detect (const Scan& scan) const
   SlippageKeypoint<pcl::PointXYZ, pcl::Normal> detector;
   detector.setInputCloud (cloud);
   detector.setNormals (normals);
-  result.resolved.spacing = spacingOf (*cloud);
+  const std::shared_ptr<const PointKdTree> tree = treeOf (*cloud);
+  result.resolved.spacing = medianPointSpacing (*tree);
   if (p.keypoints.smallest_scale > 0.0)
     detector.setSmallestScale (p.keypoints.smallest_scale);
   else {
@@ -238,13 +239,15 @@ SymmetryDetector::detect (const Scan& scan) const
   growing.setInputNormals (normals);
   growing.setParameters (p.growing);
   growing.setNumberOfThreads (static_cast<int> (threads));
+  growing.setSearchTree (tree, result.resolved.spacing);
   growing.setSymmetry (matched, keypoint_points);
   growing.setProgressCallback ([&] (double f) {
     report ("growing", f);
     return true;
   });
   std::vector<pcl::PointIndices> regions;
-  growing.extract (regions);
+  if (!matched.instance_sets.empty ())
+    growing.extract (regions);  // nothing to grow otherwise
   result.resolved.growing = growing.getStatistics ();
   result.timings_ms.emplace_back ("growing", millisecondsSince (start));
   report ("growing", 1.0);

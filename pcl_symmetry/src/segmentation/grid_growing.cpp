@@ -100,7 +100,7 @@ viewCell (const Context& context, const GrowSet& set, const Eigen::Vector3i& cel
     const GrowInstance& instance = context.instances[static_cast<std::size_t> (set.members[m])];
     CellView& view = views[m];
     // The cell's own points: those whose urshape position falls in the cell box.
-    context.tree.radiusSearch (instance.from_urshape * centre, cell_radius * 1.001f, scratch);
+    context.tree ().radiusSearch (instance.from_urshape * centre, cell_radius * 1.001f, scratch);
     for (const auto& match : scratch) {
       const Eigen::Vector3f u = instance.to_urshape * points[match.first];
       if ((u - lo).minCoeff () >= 0.0f && (u - lo).maxCoeff () < h)
@@ -116,7 +116,7 @@ viewCell (const Context& context, const GrowSet& set, const Eigen::Vector3i& cel
     CellView& view = views[m];
     const Eigen::Vector3f image = instance.from_urshape * centre;
     // The comparison sphere S_comp: its kFitPoints points nearest the centre support the plane.
-    context.tree.nearestKSearch (image, std::max<std::size_t> (kFitPoints, static_cast<std::size_t> (context.parameters.min_hole_points)), scratch);
+    context.tree ().nearestKSearch (image, std::max<std::size_t> (kFitPoints, static_cast<std::size_t> (context.parameters.min_hole_points)), scratch);
     std::size_t inside = 0;
     while (inside < scratch.size () && scratch[inside].second <= fit_radius2)
       ++inside;

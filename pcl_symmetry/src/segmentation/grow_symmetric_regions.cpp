@@ -35,8 +35,8 @@ deriveTolerances (Context& context)
 {
   const RegionGrowingParameters& p = context.parameters;
   GrowingStatistics& s = context.statistics;
-  s.spacing = medianPointSpacing (context.tree);
-  s.noise = growing_detail::estimateNoise (context.tree, p.neighbours);
+  s.spacing = context.spacing > 0.0 ? context.spacing : medianPointSpacing (context.tree ());
+  s.noise = growing_detail::estimateNoise (context.tree (), p.neighbours);
   s.distance_tolerance = p.distance_tolerance > 0.0 ? p.distance_tolerance
                                                     : std::max (2.0 * s.spacing, 4.0 * s.noise);
   s.mls_sigma = p.mls_sigma > 0.0 ? p.mls_sigma : 2.0 * s.spacing + 2.0 * s.noise;
@@ -154,7 +154,12 @@ growSymmetricRegions (const GrowingInput& input, const SymmetrySet& seeds,
   Context context;
   context.points = &input.points;
   context.parameters = parameters;
-  context.tree = PointKdTree (input.points);
+  if (input.tree && input.tree->size () == input.points.size ()) {
+    context.search = input.tree;
+    context.spacing = input.spacing;
+  }
+  else
+    context.search = std::make_shared<const PointKdTree> (input.points);
   deriveTolerances (context);
   context.statistics.method = parameters.method;
   if (parameters.method == GrowingMethod::automatic)
@@ -166,7 +171,7 @@ growSymmetricRegions (const GrowingInput& input, const SymmetrySet& seeds,
 #endif
   if (input.normals.size () == input.points.size ())
     context.normals = input.normals;
-  growing_detail::repairNormals (context.tree, parameters.neighbours, context.threads, context.normals);
+  growing_detail::repairNormals (context.tree (), parameters.neighbours, context.threads, context.normals);
 
   std::vector<int> cloud_to_internal (input.cloud_size, -1);
   for (std::size_t i = 0; i < input.cloud_indices.size (); ++i) {

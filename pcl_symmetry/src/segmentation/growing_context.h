@@ -11,6 +11,7 @@
 #include <Eigen/Geometry>
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace pcl_symmetry {
@@ -60,7 +61,15 @@ struct Context
   const std::vector<Eigen::Vector3f>* points = nullptr;
   /** Unit normals parallel to points (estimated where the input had none). */
   std::vector<Eigen::Vector3f> normals;
-  PointKdTree tree;
+  /** The kd-tree over points (given by the caller or built here). */
+  std::shared_ptr<const PointKdTree> search;
+  const PointKdTree&
+  tree () const
+  {
+    return *search;
+  }
+  /** The caller's median spacing of points (0 = compute it). */
+  double spacing = 0.0;
   /** OpenMP threads of every parallel loop (>= 1). */
   int threads = 1;
   RegionGrowingParameters parameters;

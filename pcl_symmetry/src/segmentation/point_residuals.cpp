@@ -38,7 +38,7 @@ pointResiduals (const Context& context)
         if (used++ == kMaxOthers)
           break;
         const Eigen::Vector3f y = context.relative (a, b) * points[static_cast<std::size_t> (i)];
-        context.tree.nearestKSearch (y, 1, found);
+        context.tree ().nearestKSearch (y, 1, found);
         if (found.empty () || found.front ().second > reach2)
           continue;
         const auto q = static_cast<std::size_t> (found.front ().first);

@@ -111,8 +111,8 @@ growPointWise (Context& context, const GrowingProgress& progress)
 {
   const auto& points = *context.points;
   const int k = context.parameters.neighbours;
-  const std::vector<int> graph = neighbourGraph (context.tree, k, context.threads);
-  const MlsProjector mls (context.tree, context.tolerances.mls_sigma,
+  const std::vector<int> graph = neighbourGraph (context.tree (), k, context.threads);
+  const MlsProjector mls (context.tree (), context.tolerances.mls_sigma,
                           std::max (24, context.parameters.min_hole_points),
                           context.parameters.min_hole_points);
 

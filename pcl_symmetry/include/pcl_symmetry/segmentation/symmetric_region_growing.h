@@ -2,6 +2,7 @@
 
 #include <pcl_symmetry/common/symmetry_set.h>
 #include <pcl_symmetry/exports.h>
+#include <pcl_symmetry/features/point_kdtree.h>
 #include <pcl_symmetry/segmentation/region_growing_parameters.h>
 
 #include <pcl/PointIndices.h>
@@ -28,6 +29,10 @@ struct PCL_SYMMETRY_EXPORT GrowingInput
   std::size_t cloud_size = 0;
   /** OpenMP threads (0 = OpenMP's default). The result does not depend on it. */
   int threads = 0;
+  /** Optional: a kd-tree over exactly \a points (in their order) and their median spacing
+    * (0 = compute it), when the caller has them already; ignored when the size differs. */
+  std::shared_ptr<const PointKdTree> tree;
+  double spacing = 0.0;
 };
 
 /** \brief The output of the growing core. */
@@ -152,6 +157,16 @@ public:
   void
   setCellSize (double size);
 
+  /** \brief A kd-tree the caller already has over the finite points of the input, in index
+    * order (of the indices when setIndices was used), and their median spacing (metres; 0 =
+    * compute it): saves building both again. A tree of another size is ignored. */
+  void
+  setSearchTree (std::shared_ptr<const PointKdTree> tree, double spacing = 0.0)
+  {
+    tree_ = std::move (tree);
+    spacing_ = spacing;
+  }
+
   /** OpenMP threads (>= 0; 0 = OpenMP's default). Results do not depend on it. */
   void
   setNumberOfThreads (int threads);
@@ -197,6 +212,8 @@ private:
   RegionGrowingParameters parameters_;
   GrowingProgress progress_;
   int threads_ = 0;
+  std::shared_ptr<const PointKdTree> tree_;
+  double spacing_ = 0.0;
   GrowingOutput output_;
 };
 

@@ -99,6 +99,8 @@ SymmetricRegionGrowing<PointT, NormalT>::extract (std::vector<pcl::PointIndices>
   GrowingInput input;
   input.cloud_size = input_->size ();
   input.threads = threads_;
+  input.tree = tree_;
+  input.spacing = spacing_;
   input.points.reserve (indices_->size ());
   for (const auto index : *indices_) {
     const PointT& p = (*input_)[index];
