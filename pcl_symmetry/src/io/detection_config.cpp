@@ -1,10 +1,11 @@
 #include <pcl_symmetry/common/errors.h>
 #include <pcl_symmetry/io/detection_config.h>
 
+#include "text_document.h"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -14,7 +15,6 @@
 #include <limits>
 #include <set>
 #include <sstream>
-#include <sys/stat.h>
 #include <type_traits>
 #include <utility>
 
@@ -488,21 +488,9 @@ detectionConfigFromJson (const std::string& text, const std::string& source,
 DetectionParameters
 readDetectionConfig (const std::string& path, const DetectionParameters& base)
 {
-  struct stat info;
-  if (::stat (path.c_str (), &info) != 0)
-    throw InputError (path + ": cannot open (" + std::strerror (errno) + ")");
-  if (S_ISDIR (info.st_mode))
-    throw InputError (path + ": is a directory, expected a JSON config file");
-  std::ifstream file (path, std::ios::binary);
-  if (!file)
-    throw InputError (path + ": cannot open for reading (" + std::strerror (errno) + ")");
-  std::ostringstream contents;
-  contents << file.rdbuf ();
-  if (file.bad ())
-    throw InputError (path + ": read error");
-  if (contents.str ().empty ())
-    throw InputError (path + ": file is empty, expected a JSON object of parameters");
-  return detectionConfigFromJson (contents.str (), path, base);
+  return detectionConfigFromJson (
+      detail::readTextDocument (path, "a JSON config file", "a JSON object of parameters"), path,
+      base);
 }
 
 std::string

@@ -3,17 +3,17 @@
 #include <pcl_symmetry/io/symmetry_json.h>
 #include <pcl_symmetry/version.h>
 
+#include "text_document.h"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <fstream>
 #include <limits>
 #include <set>
 #include <sstream>
-#include <sys/stat.h>
 
 namespace pcl_symmetry {
 
@@ -415,21 +415,8 @@ symmetryFromJson (const std::string& text, const std::string& source)
 SymmetrySet
 readSymmetryFile (const std::string& path)
 {
-  struct stat info;
-  if (::stat (path.c_str (), &info) != 0)
-    throw InputError (path + ": cannot open (" + std::strerror (errno) + ")");
-  if (S_ISDIR (info.st_mode))
-    throw InputError (path + ": is a directory, expected a symmetry.json file");
-  std::ifstream file (path, std::ios::binary);
-  if (!file)
-    throw InputError (path + ": cannot open for reading (" + std::strerror (errno) + ")");
-  std::ostringstream contents;
-  contents << file.rdbuf ();
-  if (file.bad ())
-    throw InputError (path + ": read error");
-  if (contents.str ().empty ())
-    throw InputError (path + ": file is empty, expected a symmetry.json document");
-  return symmetryFromJson (contents.str (), path);
+  return symmetryFromJson (
+      detail::readTextDocument (path, "a symmetry.json file", "a symmetry.json document"), path);
 }
 
 void
