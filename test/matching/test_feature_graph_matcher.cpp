@@ -208,7 +208,8 @@ expectWellFormed (const MatchResult& result, const FeatureGraph& graph, const Fe
     const std::size_t length = set.instances.front ().features.size ();
     EXPECT_GE (length, static_cast<std::size_t> (matcher.getMinFeatures ())) << "set " << s;
     EXPECT_EQ (set.instances.front ().transform, Eigen::Matrix4d::Identity ()) << "set " << s;
-    EXPECT_EQ (set.instances.front ().num_matched, length) << "the urshape has no -1";
+    // The urshape's sites come from every instance, so the first instance may lack some.
+    EXPECT_GE (set.instances.front ().num_matched, static_cast<std::size_t> (matcher.getMinFeatures ())) << "set " << s;
     for (std::size_t j = 0; j < set.instances.size (); ++j) {
       const MatchedInstance& instance = set.instances[j];
       ASSERT_EQ (instance.features.size (), length) << "set " << s << " instance " << j;
@@ -931,7 +932,7 @@ TEST_F (FeatureGraphMatcherTest, BadParametersThrow)
   EXPECT_EQ (matcher.getMinInstances (), 2);
   EXPECT_EQ (matcher.getMinFeatures (), 4);
   EXPECT_EQ (matcher.getFeatureSupport (), 0.5);
-  EXPECT_EQ (matcher.getInstanceSearchEdges (), 8);
+  EXPECT_EQ (matcher.getInstanceSearchEdges (), 64);
   EXPECT_EQ (matcher.getSeedEdgesPerFeature (), 1);
   EXPECT_EQ (matcher.getMaxSeedFailures (), 50);
   EXPECT_EQ (matcher.getSeed (), 1u);

@@ -1,6 +1,11 @@
 // One instance set from a seed edge (thesis ch. 2.4.5, "Expansion"): instance expansion first,
 // then feature expansion until nothing grows, then the search for further instances of the
 // finished urshape (ch. 2.4.5 "Robustness to noise", second stage).
+//
+// The urshape is a list of sites: positions (with a normal and a describing node) in the frame
+// of the set's first instance. A site comes from any instance's feature, so a feature that the
+// first instance lacks (keypoints repeat across instances only about half the time on scans)
+// still joins the urshape when enough other instances have it.
 #include "instance_set_growth.h"
 
 #include <pcl_symmetry/matching/rigid_fit.h>
@@ -18,11 +23,20 @@ namespace matching_detail {
 
 namespace {
 
-/** The set while it grows: urshape nodes, and per further instance its counterpart of each
-  * urshape node (-1 = none) and its transform urshape -> instance. */
+/** One urshape feature: where it is in the urshape frame and which node describes it
+  * (descriptor, scale). */
+struct Site
+{
+  Eigen::Vector3d position = Eigen::Vector3d::Zero ();
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ ();
+  int representative = -1;
+};
+
+/** The set while it grows. Instance 0 is the first instance (the urshape frame, identity
+  * transform); maps[j][s] is instance j's node at site s (-1 = none). */
 struct Growth
 {
-  std::vector<int> reference;
+  std::vector<Site> sites;
   std::vector<std::vector<int>> maps;
   std::vector<Eigen::Matrix4d> transforms;
 };
@@ -39,44 +53,135 @@ countMatched (const std::vector<int>& map)
   return static_cast<std::size_t> (std::count_if (map.begin (), map.end (), [] (int v) { return v >= 0; }));
 }
 
-/** Smallest number of matched urshape features an instance needs. */
-std::size_t
-neededFeatures (const Context& context, std::size_t reference_size)
+Eigen::Vector3d
+apply (const Eigen::Matrix4d& t, const Eigen::Vector3d& p)
 {
-  const double share = context.growth.feature_support * static_cast<double> (reference_size);
+  return t.topLeftCorner<3, 3> () * p + t.topRightCorner<3, 1> ();
+}
+
+Eigen::Vector3d
+position (const Context& context, int node)
+{
+  return context.graph->node (static_cast<std::size_t> (node)).position.cast<double> ();
+}
+
+Eigen::Vector3d
+normal (const Context& context, int node)
+{
+  return context.graph->node (static_cast<std::size_t> (node)).normal.cast<double> ();
+}
+
+/** Smallest number of matched sites an instance needs: min features, and the instance share
+  * of the sites (half the feature support: a site is seen in about that share of the real
+  * instances). */
+std::size_t
+neededSites (const Context& context, std::size_t sites)
+{
+  const double share = 0.5 * context.growth.feature_support * static_cast<double> (sites);
   return std::max<std::size_t> (static_cast<std::size_t> (context.growth.min_features),
                                 static_cast<std::size_t> (std::ceil (share - 1e-9)));
 }
 
-/** Least-squares transform of the urshape onto one instance (positions and normals), keeping
-  * the handedness of \a current. */
-Eigen::Matrix4d
-refit (const Context& context, const std::vector<int>& reference, const std::vector<int>& map,
-       const Eigen::Matrix4d& current)
+/** The free node that best corresponds to a site seen through \a transform (position, normal,
+  * and the descriptor and scale of \a representative); -1 when none. */
+int
+findSiteCounterpart (const Context& context, const Occupancy& occupancy, bool require_free,
+                     const Eigen::Vector3d& site_position, const Eigen::Vector3d& site_normal,
+                     int representative, const Eigen::Matrix4d& transform)
 {
   const FeatureGraph& graph = *context.graph;
+  const Tolerances& tol = context.tolerances;
+  const FeatureNode& from = graph.node (static_cast<std::size_t> (representative));
+  const Eigen::Vector3d where = apply (transform, site_position);
+  const Eigen::Vector3d direction = transform.topLeftCorner<3, 3> () * site_normal;
+  const double reach = tol.position * from.scale;
+  thread_local std::vector<PointKdTree::Match> found;
+  context.positions->radiusSearch (where.cast<float> (), static_cast<float> (tol.epsilon * reach), found);
+  int best = -1;
+  double best_term = std::numeric_limits<double>::infinity ();
+  for (const PointKdTree::Match& match : found) {
+    const int candidate = static_cast<int> (match.first);
+    if (candidate == representative || (require_free && !occupancy.isFree (candidate)))
+      continue;
+    const double node_term = nodeTerm (context, representative, candidate);
+    if (node_term > tol.epsilon)
+      continue;
+    const double normal_term = angleBetween (direction, normal (context, candidate)) / tol.normal;
+    if (normal_term > tol.epsilon)
+      continue;
+    const double term = (node_term + normal_term + std::sqrt (static_cast<double> (match.second)) / reach) / 3.0;
+    if (term < best_term || (term == best_term && candidate < best)) {
+      best_term = term;
+      best = candidate;
+    }
+  }
+  return best;
+}
+
+int
+findSiteCounterpart (const Context& context, const Occupancy& occupancy, bool require_free,
+                     const Site& site, const Eigen::Matrix4d& transform)
+{
+  return findSiteCounterpart (context, occupancy, require_free, site.position, site.normal,
+                              site.representative, transform);
+}
+
+/** Least-squares transform of the sites onto one instance's nodes (positions and normals),
+  * keeping the handedness of \a current. */
+Eigen::Matrix4d
+refit (const Context& context, const std::vector<Site>& sites, const std::vector<int>& map,
+       const Eigen::Matrix4d& current)
+{
   const Eigen::Index count = static_cast<Eigen::Index> (countMatched (map));
+  if (count < 2)
+    return current;
   Eigen::Matrix3Xd src (3, count), dst (3, count), src_normals (3, count), dst_normals (3, count);
   double scale_sum = 0.0;
   Eigen::Index k = 0;
-  for (std::size_t i = 0; i < reference.size (); ++i) {
+  for (std::size_t i = 0; i < sites.size (); ++i) {
     if (map[i] < 0)
       continue;
-    const FeatureNode& from = graph.node (static_cast<std::size_t> (reference[i]));
-    const FeatureNode& to = graph.node (static_cast<std::size_t> (map[i]));
-    src.col (k) = from.position.cast<double> ();
-    dst.col (k) = to.position.cast<double> ();
-    src_normals.col (k) = from.normal.cast<double> ();
-    dst_normals.col (k) = to.normal.cast<double> ();
-    scale_sum += from.scale;
+    src.col (k) = sites[i].position;
+    dst.col (k) = position (context, map[i]);
+    src_normals.col (k) = sites[i].normal;
+    dst_normals.col (k) = normal (context, map[i]);
+    scale_sum += context.graph->node (static_cast<std::size_t> (sites[i].representative)).scale;
     ++k;
   }
   RigidFitOptions options;
-  const double mean_scale = count > 0 ? scale_sum / static_cast<double> (count) : 0.0;
+  const double mean_scale = scale_sum / static_cast<double> (count);
   options.normal_weight = std::max (0.25 * mean_scale * mean_scale, 1e-12);
   options.force_reflection = current.topLeftCorner<3, 3> ().determinant () < 0.0;
   const RigidFit fit = fitRigidTransform (src, dst, src_normals, dst_normals, options);
   return fit.valid ? fit.transform : current;
+}
+
+/** Refit every instance but the first, then move each site to the mean of its instances'
+  * nodes mapped back into the urshape frame (a site the first instance has stays on its node). */
+void
+refitAll (const Context& context, Growth& growth)
+{
+  for (std::size_t j = 1; j < growth.maps.size (); ++j)
+    growth.transforms[j] = refit (context, growth.sites, growth.maps[j], growth.transforms[j]);
+  std::vector<Eigen::Matrix4d> inverse (growth.transforms.size ());
+  for (std::size_t j = 0; j < growth.transforms.size (); ++j)
+    inverse[j] = growth.transforms[j].inverse ();
+  for (std::size_t s = 0; s < growth.sites.size (); ++s) {
+    if (growth.maps[0][s] >= 0)
+      continue;
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero (), normals = Eigen::Vector3d::Zero ();
+    int count = 0;
+    for (std::size_t j = 1; j < growth.maps.size (); ++j)
+      if (growth.maps[j][s] >= 0) {
+        sum += apply (inverse[j], position (context, growth.maps[j][s]));
+        normals += inverse[j].topLeftCorner<3, 3> () * normal (context, growth.maps[j][s]);
+        ++count;
+      }
+    if (count > 0 && normals.norm () > 1e-9) {
+      growth.sites[s].position = sum / count;
+      growth.sites[s].normal = normals.normalized ();
+    }
+  }
 }
 
 /** Number of graph neighbours of a and b that have some counterpart under \a transform: how
@@ -136,32 +241,35 @@ resolveMirrorAlternatives (const Context& context, const Occupancy& occupancy, i
   matches.swap (kept);
 }
 
+/** The centre of the sites and their median scale. */
+std::pair<Eigen::Vector3d, double>
+urshapeExtent (const Context& context, const Growth& growth)
+{
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero ();
+  std::vector<float> scales;
+  for (const Site& site : growth.sites) {
+    centre += site.position;
+    scales.push_back (context.graph->node (static_cast<std::size_t> (site.representative)).scale);
+  }
+  centre /= static_cast<double> (std::max<std::size_t> (growth.sites.size (), 1));
+  const std::size_t middle = scales.size () / 2;
+  std::nth_element (scales.begin (), scales.begin () + static_cast<std::ptrdiff_t> (middle), scales.end ());
+  return {centre, scales.empty () ? 0.0 : static_cast<double> (scales[middle])};
+}
+
 /** Whether \a transform maps the urshape where an instance of \a growth already is (the same
   * copy found twice, e.g. once per half): rotation within the normal tolerance and the
   * urshape's centre within the position tolerance of its median feature scale. */
 bool
 duplicatesInstance (const Context& context, const Growth& growth, const Eigen::Matrix4d& transform)
 {
-  const FeatureGraph& graph = *context.graph;
-  Eigen::Vector3d centre = Eigen::Vector3d::Zero ();
-  std::vector<float> scales;
-  for (const int node : growth.reference) {
-    centre += graph.node (static_cast<std::size_t> (node)).position.cast<double> ();
-    scales.push_back (graph.node (static_cast<std::size_t> (node)).scale);
-  }
-  centre /= static_cast<double> (std::max<std::size_t> (growth.reference.size (), 1));
-  std::nth_element (scales.begin (), scales.begin () + static_cast<std::ptrdiff_t> (scales.size () / 2), scales.end ());
-  const double reach = context.tolerances.epsilon * context.tolerances.position * scales[scales.size () / 2];
-  const auto apply = [&] (const Eigen::Matrix4d& t) {
-    return Eigen::Vector3d (t.topLeftCorner<3, 3> () * centre + t.topRightCorner<3, 1> ());
-  };
-  std::vector<Eigen::Matrix4d> all (growth.transforms);
-  all.push_back (Eigen::Matrix4d::Identity ());
-  for (const Eigen::Matrix4d& other : all) {
+  const auto [centre, scale] = urshapeExtent (context, growth);
+  const double reach = context.tolerances.epsilon * context.tolerances.position * scale;
+  for (const Eigen::Matrix4d& other : growth.transforms) {
     const Eigen::Matrix3d delta = transform.topLeftCorner<3, 3> () * other.topLeftCorner<3, 3> ().transpose ();
     const double angle = std::acos (std::clamp ((delta.trace () - 1.0) / 2.0, -1.0, 1.0));
     if (delta.determinant () > 0.0 && angle <= context.tolerances.epsilon * context.tolerances.normal &&
-        (apply (transform) - apply (other)).norm () <= reach)
+        (apply (transform, centre) - apply (other, centre)).norm () <= reach)
       return true;
   }
   return false;
@@ -193,70 +301,210 @@ expandInstances (const Context& context, int a, int b, Occupancy& occupancy, Gro
   }
 }
 
-/** Feature expansion: add the urshape's free graph neighbours that have counterparts in enough
-  * instances, nearest to the seed first; refit; until nothing grows. */
+/** Instances that have matched more than the seed edge: the ones feature expansion counts
+  * support among. */
+std::size_t
+confirmedInstances (const Growth& growth)
+{
+  std::size_t confirmed = 0;
+  for (const auto& map : growth.maps)
+    confirmed += countMatched (map) > 2;
+  return confirmed;
+}
+
+/** Feature expansion: of the free graph neighbours of every instance's nodes, the candidate
+  * site with counterparts in the most instances is added (ties: nearest to the seed, then the
+  * smaller node), the transforms refitted and the missing counterparts searched again; until
+  * no candidate has counterparts in at least the feature support share of the confirmed
+  * instances (and in 2 at least). */
 void
-expandFeatures (const Context& context, const Eigen::Vector3f& centre, Occupancy& occupancy,
+expandFeatures (const Context& context, const Eigen::Vector3d& centre, Occupancy& occupancy,
                 Growth& growth)
 {
   const FeatureGraph& graph = *context.graph;
   const std::size_t instances = growth.maps.size ();
-  const std::size_t needed = std::max<std::size_t> (
-      1, static_cast<std::size_t> (std::ceil (context.growth.feature_support *
-                                              static_cast<double> (instances) - 1e-9)));
-  std::vector<int> chosen (instances);
+  std::vector<int> chosen (instances), best_chosen (instances);
+  std::vector<std::pair<int, int>> frontier; // (node, instance it is seen from)
   for (;;) {
-    std::vector<std::pair<float, int>> frontier;
-    for (const int node : growth.reference)
-      for (const int neighbour : graph.neighbours (static_cast<std::size_t> (node)))
-        if (occupancy.isFree (neighbour))
-          frontier.emplace_back ((graph.node (static_cast<std::size_t> (neighbour)).position - centre).norm (),
-                                 neighbour);
+    std::vector<Eigen::Matrix4d> inverse (instances);
+    for (std::size_t j = 0; j < instances; ++j)
+      inverse[j] = growth.transforms[j].inverse ();
+    frontier.clear ();
+    for (std::size_t j = 0; j < instances; ++j)
+      for (const int node : growth.maps[j])
+        if (node >= 0)
+          for (const int neighbour : graph.neighbours (static_cast<std::size_t> (node)))
+            if (occupancy.isFree (neighbour))
+              frontier.emplace_back (neighbour, static_cast<int> (j));
     std::sort (frontier.begin (), frontier.end ());
-    frontier.erase (std::unique (frontier.begin (), frontier.end ()), frontier.end ());
+    frontier.erase (std::unique (frontier.begin (), frontier.end (),
+                                 [] (const auto& x, const auto& y) { return x.first == y.first; }),
+                    frontier.end ());
 
-    std::size_t added = 0;
-    for (const auto& [distance, feature] : frontier) {
-      (void) distance;
-      if (!occupancy.isFree (feature))
-        continue;
+    const std::size_t needed = std::max<std::size_t> (
+        2, static_cast<std::size_t> (std::ceil (context.growth.feature_support *
+                                                static_cast<double> (confirmedInstances (growth)) - 1e-9)));
+    std::size_t best_support = 0;
+    double best_distance = std::numeric_limits<double>::infinity ();
+    Site best_site;
+    for (const auto& [feature, owner] : frontier) {
+      Site site;
+      site.representative = feature;
+      site.position = apply (inverse[static_cast<std::size_t> (owner)], position (context, feature));
+      site.normal = inverse[static_cast<std::size_t> (owner)].topLeftCorner<3, 3> () * normal (context, feature);
       occupancy.claim (feature); // so that no instance takes it as its counterpart
       std::size_t support = 0;
       for (std::size_t j = 0; j < instances; ++j) {
-        chosen[j] = findCounterpart (context, occupancy, true, feature, growth.transforms[j]);
-        if (chosen[j] >= 0) {
+        chosen[j] = static_cast<int> (j) == owner ? feature
+                                                  : findSiteCounterpart (context, occupancy, true, site, growth.transforms[j]);
+        if (chosen[j] >= 0 && static_cast<int> (j) != owner)
           occupancy.claim (chosen[j]);
-          ++support;
-        }
+        support += chosen[j] >= 0;
       }
-      if (support >= needed) {
-        growth.reference.push_back (feature);
-        for (std::size_t j = 0; j < instances; ++j)
-          growth.maps[j].push_back (chosen[j]);
-        ++added;
-      }
-      else {
-        occupancy.release (feature);
-        for (std::size_t j = 0; j < instances; ++j)
-          if (chosen[j] >= 0)
-            occupancy.release (chosen[j]);
+      for (std::size_t j = 0; j < instances; ++j)
+        if (chosen[j] >= 0)
+          occupancy.release (chosen[j]);
+      const double distance = (site.position - centre).norm ();
+      if (support > best_support || (support == best_support && distance < best_distance)) {
+        best_support = support;
+        best_distance = distance;
+        best_site = site;
+        best_chosen = chosen;
       }
     }
-    if (added == 0)
+    if (best_support < needed)
       return;
-    for (std::size_t j = 0; j < instances; ++j)
-      growth.transforms[j] = refit (context, growth.reference, growth.maps[j], growth.transforms[j]);
+    growth.sites.push_back (best_site);
+    for (std::size_t j = 0; j < instances; ++j) {
+      growth.maps[j].push_back (best_chosen[j]);
+      if (best_chosen[j] >= 0)
+        occupancy.claim (best_chosen[j]);
+    }
+    refitAll (context, growth);
+    // Counterparts missed before the refit.
+    for (std::size_t s = 0; s < growth.sites.size (); ++s)
+      for (std::size_t j = 0; j < instances; ++j)
+        if (growth.maps[j][s] < 0) {
+          const int found = findSiteCounterpart (context, occupancy, true, growth.sites[s], growth.transforms[j]);
+          if (found >= 0) {
+            occupancy.claim (found);
+            growth.maps[j][s] = found;
+          }
+        }
   }
 }
 
-/** Drop instances that match too little of the urshape, then urshape features no instance
-  * shares. \return false when the set is too small. */
+/** Sites of \a growth with a counterpart under \a transform among the free nodes, written to
+  * \a mapping (-1 = none; found nodes are left claimed). */
+std::size_t
+mapSites (const Context& context, Occupancy& occupancy, const Growth& growth,
+          const Eigen::Matrix4d& transform, std::vector<int>& mapping)
+{
+  mapping.assign (growth.sites.size (), -1);
+  std::size_t count = 0;
+  for (std::size_t s = 0; s < growth.sites.size (); ++s) {
+    mapping[s] = findSiteCounterpart (context, occupancy, true, growth.sites[s], transform);
+    if (mapping[s] >= 0) {
+      occupancy.claim (mapping[s]);
+      ++count;
+    }
+  }
+  return count;
+}
+
+void
+releaseAll (Occupancy& occupancy, const std::vector<int>& nodes)
+{
+  for (const int node : nodes)
+    if (node >= 0)
+      occupancy.release (node);
+}
+
+/** A mirror-symmetric piece (a window) fits its copies both ways; a mirrored instance is then
+  * replaced by the proper motion that explains at least as many sites. The proper candidates
+  * come from every pair of sites matched onto every pair of the instance's nodes (the sets are
+  * small: tens of sites). \return whether an instance changed. */
+constexpr double kProperShare = 0.6;
+
+bool
+preferProperMotions (const Context& context, Occupancy& occupancy, Growth& growth)
+{
+  if (!context.tolerances.allow_reflection)
+    return false;
+  const Tolerances& tol = context.tolerances;
+  bool changed = false;
+  std::vector<int> mapping, best_mapping;
+  for (std::size_t j = 1; j < growth.maps.size (); ++j) {
+    if (growth.transforms[j].topLeftCorner<3, 3> ().determinant () > 0.0)
+      continue;
+    const std::vector<int> nodes = growth.maps[j];
+    releaseAll (occupancy, nodes);
+    const std::size_t current = mapSites (context, occupancy, growth, growth.transforms[j], best_mapping);
+    releaseAll (occupancy, best_mapping);
+    std::size_t best_proper = 0;
+    Eigen::Matrix4d best_transform = growth.transforms[j];
+    bool found_proper = false;
+    for (std::size_t s = 0; s < growth.sites.size (); ++s)
+      for (std::size_t t = 0; t < growth.sites.size (); ++t) {
+        if (s == t)
+          continue;
+        const Site& u = growth.sites[s];
+        const Site& v = growth.sites[t];
+        const double length = (u.position - v.position).norm ();
+        const double scale = 0.5 * (context.graph->node (static_cast<std::size_t> (u.representative)).scale +
+                                    context.graph->node (static_cast<std::size_t> (v.representative)).scale);
+        for (const int n : nodes)
+          for (const int m : nodes) {
+            if (n < 0 || m < 0 || n == m)
+              continue;
+            if (std::abs ((position (context, n) - position (context, m)).norm () - length) >
+                    tol.epsilon * tol.position * scale ||
+                nodeTerm (context, u.representative, n) > tol.epsilon ||
+                nodeTerm (context, v.representative, m) > tol.epsilon)
+              continue;
+            Eigen::Matrix3Xd src (3, 2), dst (3, 2), src_normals (3, 2), dst_normals (3, 2);
+            src << u.position, v.position;
+            dst << position (context, n), position (context, m);
+            src_normals << u.normal, v.normal;
+            dst_normals << normal (context, n), normal (context, m);
+            RigidFitOptions options;
+            options.normal_weight = std::max (0.25 * length * length, 1e-12);
+            const RigidFit fit = fitRigidTransform (src, dst, src_normals, dst_normals, options);
+            if (!fit.valid)
+              continue;
+            const std::size_t count = mapSites (context, occupancy, growth, fit.transform, mapping);
+            releaseAll (occupancy, mapping);
+            if (count > best_proper || !found_proper) {
+              best_proper = count;
+              best_transform = fit.transform;
+              best_mapping = mapping;
+              found_proper = true;
+            }
+          }
+      }
+    if (found_proper && static_cast<double> (best_proper) >= kProperShare * static_cast<double> (current)) {
+      growth.transforms[j] = refit (context, growth.sites, best_mapping, best_transform);
+      growth.maps[j] = best_mapping;
+      changed = true;
+    }
+    else
+      growth.maps[j] = nodes;
+    for (const int node : growth.maps[j])
+      if (node >= 0)
+        occupancy.claim (node);
+  }
+  return changed;
+}
+
+/** Drop instances that match too little of the urshape (the first instance is kept: it is the
+  * frame), then sites fewer than two instances share. \return false when the set is too
+  * small. */
 bool
 prune (const Context& context, Occupancy& occupancy, Growth& growth)
 {
-  const std::size_t needed = neededFeatures (context, growth.reference.size ());
-  std::size_t kept = 0;
-  for (std::size_t j = 0; j < growth.maps.size (); ++j) {
+  const std::size_t needed = neededSites (context, growth.sites.size ());
+  std::size_t kept = 1;
+  for (std::size_t j = 1; j < growth.maps.size (); ++j) {
     if (countMatched (growth.maps[j]) >= needed) {
       if (kept != j) { // (a self move-assignment would empty the vector)
         growth.maps[kept] = std::move (growth.maps[j]);
@@ -273,56 +521,65 @@ prune (const Context& context, Occupancy& occupancy, Growth& growth)
   growth.transforms.resize (kept);
 
   std::size_t column = 0;
-  for (std::size_t i = 0; i < growth.reference.size (); ++i) {
-    bool shared = false;
+  for (std::size_t s = 0; s < growth.sites.size (); ++s) {
+    std::size_t shared = 0;
     for (const auto& map : growth.maps)
-      shared = shared || map[i] >= 0;
-    if (!shared) {
-      occupancy.release (growth.reference[i]);
+      shared += map[s] >= 0;
+    if (shared < 2) {
+      for (const auto& map : growth.maps)
+        if (map[s] >= 0)
+          occupancy.release (map[s]);
       continue;
     }
-    growth.reference[column] = growth.reference[i];
+    growth.sites[column] = growth.sites[s];
     for (auto& map : growth.maps)
-      map[column] = map[i];
+      map[column] = map[s];
     ++column;
   }
-  growth.reference.resize (column);
+  growth.sites.resize (column);
   for (auto& map : growth.maps)
     map.resize (column);
-  for (std::size_t j = 0; j < growth.maps.size (); ++j)
-    growth.transforms[j] = refit (context, growth.reference, growth.maps[j], growth.transforms[j]);
+  refitAll (context, growth);
 
-  return growth.reference.size () >= static_cast<std::size_t> (context.growth.min_features) &&
-         growth.maps.size () + 1 >= static_cast<std::size_t> (context.growth.min_instances);
+  return growth.sites.size () >= static_cast<std::size_t> (context.growth.min_features) &&
+         countMatched (growth.maps[0]) >= neededSites (context, growth.sites.size ()) &&
+         growth.maps.size () >= static_cast<std::size_t> (context.growth.min_instances);
 }
 
-/** Search further instances of the finished urshape from random urshape edges among the free
-  * nodes; accept a candidate when the whole urshape maps onto it. */
+/** Search further instances of the finished urshape: edges between two sites in one instance
+  * are matched among the free nodes; a candidate is accepted when enough sites map onto it. */
 void
 searchInstances (const Context& context, Occupancy& occupancy, std::mt19937& rng, Growth& growth)
 {
   const FeatureGraph& graph = *context.graph;
-  std::map<int, std::size_t> column_of;
-  for (std::size_t i = 0; i < growth.reference.size (); ++i)
-    column_of[growth.reference[i]] = i;
-  std::vector<std::pair<std::size_t, std::size_t>> urshape_edges;
-  for (std::size_t i = 0; i < growth.reference.size (); ++i)
-    for (const int neighbour : graph.neighbours (static_cast<std::size_t> (growth.reference[i]))) {
-      const auto found = column_of.find (neighbour);
-      if (found != column_of.end () && found->second > i)
-        urshape_edges.emplace_back (i, found->second);
-    }
-  if (urshape_edges.empty ())
+  struct SourceEdge
+  {
+    std::size_t instance, s, t;
+  };
+  std::vector<SourceEdge> edges;
+  for (std::size_t j = 0; j < growth.maps.size (); ++j) {
+    std::map<int, std::size_t> site_of;
+    for (std::size_t s = 0; s < growth.sites.size (); ++s)
+      if (growth.maps[j][s] >= 0)
+        site_of[growth.maps[j][s]] = s;
+    for (const auto& [node, s] : site_of)
+      for (const int neighbour : graph.neighbours (static_cast<std::size_t> (node))) {
+        const auto found = site_of.find (neighbour);
+        if (found != site_of.end () && found->second > s)
+          edges.push_back ({j, s, found->second});
+      }
+  }
+  if (edges.empty ())
     return;
 
-  const std::size_t needed = neededFeatures (context, growth.reference.size ());
+  const std::size_t needed = neededSites (context, growth.sites.size ());
   std::vector<EdgeMatch> matches;
-  std::vector<int> mapping (growth.reference.size ());
+  std::vector<int> mapping (growth.sites.size ());
+  std::uniform_int_distribution<std::size_t> pick (0, edges.size () - 1);
   for (int attempt = 0; attempt < context.growth.instance_search_edges; ++attempt) {
-    std::uniform_int_distribution<std::size_t> pick (0, urshape_edges.size () - 1);
-    const auto [iu, iv] = urshape_edges[pick (rng)];
-    const int u = growth.reference[iu];
-    const int v = growth.reference[iv];
+    const SourceEdge edge = edges[pick (rng)];
+    const int u = growth.maps[edge.instance][edge.s];
+    const int v = growth.maps[edge.instance][edge.t];
     matches.clear ();
     findEdgeMatches (context, u, v, &occupancy, matches);
     std::sort (matches.begin (), matches.end (), matchLess);
@@ -330,28 +587,30 @@ searchInstances (const Context& context, Occupancy& occupancy, std::mt19937& rng
     for (const EdgeMatch& match : matches) {
       if (!occupancy.isFree (match.a2) || !occupancy.isFree (match.b2))
         continue;
+      // urshape -> source instance -> candidate
+      const Eigen::Matrix4d guess = match.transform * growth.transforms[edge.instance];
       std::size_t count = 0;
-      for (std::size_t i = 0; i < growth.reference.size (); ++i) {
-        mapping[i] = findCounterpart (context, occupancy, true, growth.reference[i], match.transform);
-        if (mapping[i] >= 0) {
-          occupancy.claim (mapping[i]);
+      for (std::size_t s = 0; s < growth.sites.size (); ++s) {
+        mapping[s] = findSiteCounterpart (context, occupancy, true, growth.sites[s], guess);
+        if (mapping[s] >= 0) {
+          occupancy.claim (mapping[s]);
           ++count;
         }
       }
       bool accepted = count >= needed;
-      Eigen::Matrix4d transform = match.transform;
+      Eigen::Matrix4d transform = guess;
       if (accepted) {
-        transform = refit (context, growth.reference, mapping, transform);
+        transform = refit (context, growth.sites, mapping, transform);
         accepted = !duplicatesInstance (context, growth, transform);
       }
       if (accepted) {
         std::vector<int> source, target;
-        for (std::size_t i = 0; i < growth.reference.size (); ++i)
-          if (mapping[i] >= 0) {
-            source.push_back (growth.reference[i]);
-            target.push_back (mapping[i]);
+        for (std::size_t s = 0; s < growth.sites.size (); ++s)
+          if (mapping[s] >= 0 && growth.maps[0][s] >= 0) {
+            source.push_back (growth.maps[0][s]);
+            target.push_back (mapping[s]);
           }
-        accepted = verify (context, transform, source, target);
+        accepted = source.size () < 2 || verify (context, transform, source, target);
       }
       if (accepted) {
         growth.maps.push_back (mapping);
@@ -371,35 +630,8 @@ int
 findCounterpart (const Context& context, const Occupancy& occupancy, bool require_free,
                  int feature, const Eigen::Matrix4d& transform)
 {
-  const FeatureGraph& graph = *context.graph;
-  const Tolerances& tol = context.tolerances;
-  const FeatureNode& from = graph.node (static_cast<std::size_t> (feature));
-  const Eigen::Vector3d position =
-      transform.topLeftCorner<3, 3> () * from.position.cast<double> () + transform.topRightCorner<3, 1> ();
-  const Eigen::Vector3d normal = transform.topLeftCorner<3, 3> () * from.normal.cast<double> ();
-  const double reach = tol.position * from.scale;
-  thread_local std::vector<PointKdTree::Match> found;
-  context.positions->radiusSearch (position.cast<float> (), static_cast<float> (tol.epsilon * reach), found);
-  int best = -1;
-  double best_term = std::numeric_limits<double>::infinity ();
-  for (const PointKdTree::Match& match : found) {
-    const int candidate = static_cast<int> (match.first);
-    if (candidate == feature || (require_free && !occupancy.isFree (candidate)))
-      continue;
-    const double node_term = nodeTerm (context, feature, candidate);
-    if (node_term > tol.epsilon)
-      continue;
-    const double normal_term =
-        angleBetween (normal, graph.node (static_cast<std::size_t> (candidate)).normal.cast<double> ()) / tol.normal;
-    if (normal_term > tol.epsilon)
-      continue;
-    const double term = (node_term + normal_term + std::sqrt (static_cast<double> (match.second)) / reach) / 3.0;
-    if (term < best_term || (term == best_term && candidate < best)) {
-      best_term = term;
-      best = candidate;
-    }
-  }
-  return best;
+  return findSiteCounterpart (context, occupancy, require_free, position (context, feature),
+                              normal (context, feature), feature, transform);
 }
 
 bool
@@ -413,37 +645,42 @@ growInstanceSet (const Context& context, int seed_edge, Occupancy& occupancy, st
   occupancy.claim (a);
   occupancy.claim (b);
   Growth growth;
-  growth.reference = {a, b};
+  for (const int node : {a, b}) {
+    Site site;
+    site.position = position (context, node);
+    site.normal = normal (context, node);
+    site.representative = node;
+    growth.sites.push_back (site);
+  }
+  growth.maps.push_back ({a, b});
+  growth.transforms.push_back (Eigen::Matrix4d::Identity ());
   expandInstances (context, a, b, occupancy, growth);
-  if (growth.maps.size () + 1 < static_cast<std::size_t> (context.growth.min_instances))
+  if (growth.maps.size () < static_cast<std::size_t> (context.growth.min_instances))
     return false;
-  const Eigen::Vector3f centre = 0.5f * (context.graph->node (static_cast<std::size_t> (a)).position +
-                                         context.graph->node (static_cast<std::size_t> (b)).position);
+  const Eigen::Vector3d centre = 0.5 * (position (context, a) + position (context, b));
   expandFeatures (context, centre, occupancy, growth);
+  if (preferProperMotions (context, occupancy, growth)) {
+    refitAll (context, growth);
+    expandFeatures (context, centre, occupancy, growth);
+  }
   if (!prune (context, occupancy, growth))
     return false;
   searchInstances (context, occupancy, rng, growth);
+  if (preferProperMotions (context, occupancy, growth))
+    refitAll (context, growth);
 
   set = MatchedSet ();
   set.seed_a = a;
   set.seed_b = b;
-  MatchedInstance first;
-  first.features = growth.reference;
-  first.num_matched = growth.reference.size ();
-  set.instances.push_back (std::move (first));
   for (std::size_t j = 0; j < growth.maps.size (); ++j) {
     MatchedInstance instance;
     instance.transform = growth.transforms[j];
     instance.features = growth.maps[j];
     instance.num_matched = countMatched (growth.maps[j]);
     double sum = 0.0;
-    for (std::size_t i = 0; i < growth.reference.size (); ++i) {
-      if (growth.maps[j][i] < 0)
-        continue;
-      const Eigen::Vector3d p = context.graph->node (static_cast<std::size_t> (growth.reference[i])).position.cast<double> ();
-      const Eigen::Vector3d q = context.graph->node (static_cast<std::size_t> (growth.maps[j][i])).position.cast<double> ();
-      sum += (instance.transform.topLeftCorner<3, 3> () * p + instance.transform.topRightCorner<3, 1> () - q).squaredNorm ();
-    }
+    for (std::size_t s = 0; s < growth.sites.size (); ++s)
+      if (growth.maps[j][s] >= 0)
+        sum += (apply (instance.transform, growth.sites[s].position) - position (context, growth.maps[j][s])).squaredNorm ();
     instance.rms = instance.num_matched ? std::sqrt (sum / static_cast<double> (instance.num_matched)) : 0.0;
     set.instances.push_back (std::move (instance));
   }

@@ -34,14 +34,25 @@ namespace pcl_symmetry {
   * 3. instance expansion: every disjoint match of the seed edge (found through an index of all
   *    edges by rigid invariants and projected descriptors), each checked by the verifier if
   *    one is set (e.g. IcpCandidateVerifier: the ICP verification of ch. 2.4.5);
-  * 4. feature expansion: graph neighbours of the urshape whose transformed position, normal
-  *    and descriptor find a free counterpart in at least the feature support share of the
-  *    other instances are added, transforms are refitted; repeated until nothing grows;
-  * 5. instance search: random edges of the finished urshape are matched again among the free
-  *    features and accepted when the urshape maps onto them (feature support share) where no
-  *    instance is yet (recovers instances whose seed edge dropped out, ch. 2.4.5 "search for
-  *    them in the remaining data");
-  * 6. pattern expansion: steps 2-5 again on the features no set has used, until no seed is
+  * 4. feature expansion: the urshape is a list of sites (positions in the frame of the set's
+  *    first instance). Candidates are the free graph neighbours of every instance's features,
+  *    mapped into that frame; the candidate with counterparts (position, normal, descriptor)
+  *    in the most instances becomes a site, as long as that is at least the feature support
+  *    share of the instances matched beyond their seed edge (and 2). Transforms are refitted
+  *    and missing counterparts searched again after each site; until nothing grows. A site
+  *    may come from any instance, so the first instance can lack some sites: on scans a
+  *    keypoint recurs in only about half the copies of a window;
+  * 5. mirror preference (with reflections allowed): a mirror-symmetric piece (a window)
+  *    matches its copies both ways, and the scan's occlusions make the mirrored fit explain
+  *    more keypoints. A mirrored instance is replaced by the best proper motion found from
+  *    pairs of sites onto pairs of its features when that motion explains at least 60 % as
+  *    many sites (mirrored glyphs, which are not symmetric, keep their reflection);
+  * 6. instance search: random edges between two sites of one instance are matched again
+  *    among the free features and accepted when the urshape maps onto them (half the feature
+  *    support share of the sites, and min features) where no instance is yet (recovers
+  *    instances whose seed edge dropped out, ch. 2.4.5 "search for them in the remaining
+  *    data");
+  * 7. pattern expansion: steps 2-6 again on the features no set has used, until no seed is
   *    left or max consecutive seeds fail.
   * The iteration's score is sum over sets of (instances x their matched features, each
   * instance's weighted by the share of the urshape it matches); the best of the
@@ -198,9 +209,10 @@ public:
     return min_features_;
   }
 
-  /** Feature expansion adds a feature when it has a counterpart in at least this share of the
-    * other instances (default 0.5, in (0, 1]; 1 is the strict rule "in all subgraphs"). The
-    * instance search accepts an instance that matches this share of the urshape. */
+  /** Feature expansion adds a site when it has a counterpart in at least this share of the
+    * instances matched beyond their seed edge (default 0.5, in (0, 1]; 1 is the strict rule
+    * "in all subgraphs"). An instance is kept when it matches half this share of the sites
+    * (and min features). */
   void
   setFeatureSupport (double share);
   double
@@ -209,7 +221,7 @@ public:
     return feature_support_;
   }
 
-  /** Edges of a finished urshape tried by the instance search (default 8, >= 0). */
+  /** Edges of a finished urshape tried by the instance search (default 64, >= 0). */
   void
   setInstanceSearchEdges (int count);
   int
@@ -296,7 +308,7 @@ private:
   int min_instances_ = 2;
   int min_features_ = 4;
   double feature_support_ = 0.5;
-  int instance_search_edges_ = 8;
+  int instance_search_edges_ = 64;
   int max_seed_failures_ = 50;
   int seed_edges_per_feature_ = 1;
   DescriptorDistance descriptor_distance_;

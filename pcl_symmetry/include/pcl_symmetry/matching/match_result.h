@@ -19,7 +19,7 @@ struct MatchedInstance
   Eigen::Matrix4d transform = Eigen::Matrix4d::Identity ();
   /** Graph node of each urshape feature in this instance, -1 where this instance has no
     * counterpart (a keypoint that dropped out). Same length in every instance of a set; the
-    * first instance has no -1. */
+    * first instance may have -1 too (a site found in other instances only). */
   std::vector<int> features;
   /** Number of entries of features that are not -1. */
   std::size_t num_matched = 0;
