@@ -19,3 +19,10 @@ if(TARGET pcl_symmetry_viewer)
     set_target_properties(pcl_symmetry_viewer PROPERTIES EXCLUDE_FROM_ALL TRUE)
   endif()
 endif()
+
+# The compression apps (issue #6) use the symmetry-based filters library.
+foreach(_app pcl_symmetry_compress pcl_symmetry_decompress)
+  if(TARGET ${_app})
+    target_link_libraries(${_app} PRIVATE pcl_symmetry::filters)
+  endif()
+endforeach()

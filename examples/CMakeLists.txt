@@ -7,3 +7,8 @@ foreach(_source ${_example_sources})
   pcl_symmetry_set_warnings(${_name})
   set_target_properties(${_name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/examples)
 endforeach()
+
+# Examples of the symmetry-based filters (issue #6) link pcl_symmetry_filters as well.
+if(TARGET example_symmetry_compressor)
+  target_link_libraries(example_symmetry_compressor PRIVATE pcl_symmetry::filters)
+endif()

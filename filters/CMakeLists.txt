@@ -1,2 +1,38 @@
-# Symmetry-based filters (reconstruction, compression, editing; thesis ch. 2.9) live here as
-# the pcl_symmetry_filters library once they exist (issue #6). Nothing is built yet.
+# Symmetry-based filters (thesis ch. 2.9): pcl_symmetry_filters, a library on top of
+# pcl_symmetry. For now the compression of ch. 2.9.3 (SymmetryCompressor, the .psym format of
+# docs/psym_format.md); reconstruction and editing will join it.
+include(GNUInstallDirs)
+include(GenerateExportHeader)
+
+add_library(pcl_symmetry_filters SHARED
+  src/psym_format.cpp
+  src/urshape_builder.cpp
+  src/reconstruction_error.cpp
+  src/symmetry_compressor.cpp)
+add_library(pcl_symmetry::filters ALIAS pcl_symmetry_filters)
+set_target_properties(pcl_symmetry_filters PROPERTIES
+  VERSION ${PROJECT_VERSION}
+  SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
+  CXX_VISIBILITY_PRESET default
+  EXPORT_NAME filters)
+
+generate_export_header(pcl_symmetry_filters
+  BASE_NAME PCL_SYMMETRY_FILTERS
+  EXPORT_FILE_NAME ${CMAKE_CURRENT_BINARY_DIR}/include/pcl_symmetry/filters/exports.h)
+
+target_include_directories(pcl_symmetry_filters PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# Boost.CRC (header only) is used in the sources; Boost::headers comes with pcl_symmetry.
+target_link_libraries(pcl_symmetry_filters PUBLIC pcl_symmetry::pcl_symmetry)
+pcl_symmetry_set_warnings(pcl_symmetry_filters)
+
+install(TARGETS pcl_symmetry_filters EXPORT pcl_symmetryTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/pcl_symmetry DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+  FILES_MATCHING PATTERN "*.h" PATTERN "*.hpp")
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/pcl_symmetry/filters/exports.h
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/pcl_symmetry/filters)

@@ -17,3 +17,12 @@ if(TARGET pcl_symmetry_viewer AND TARGET pcl_symmetry_detect AND TARGET pcl_visu
   add_dependencies(test_viewer_app pcl_symmetry_viewer pcl_symmetry_detect)
   set_tests_properties(test_viewer_app PROPERTIES TIMEOUT 120)
 endif()
+
+# Compression round trip through both apps (issue #6).
+if(TARGET pcl_symmetry_compress AND TARGET pcl_symmetry_decompress)
+  pcl_symmetry_add_test(test_compress_app test_compress_app.cpp
+    ARGS $<TARGET_FILE:pcl_symmetry_compress> $<TARGET_FILE:pcl_symmetry_decompress>)
+  target_link_libraries(test_compress_app PRIVATE pcl_symmetry::filters)
+  add_dependencies(test_compress_app pcl_symmetry_compress pcl_symmetry_decompress)
+  set_tests_properties(test_compress_app PROPERTIES TIMEOUT 300)
+endif()
