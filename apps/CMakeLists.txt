@@ -20,8 +20,8 @@ if(TARGET pcl_symmetry_viewer)
   endif()
 endif()
 
-# The compression apps (issue #6) use the symmetry-based filters library.
-foreach(_app pcl_symmetry_compress pcl_symmetry_decompress)
+# The apps of the symmetry-based filters (issue #6) link pcl_symmetry_filters.
+foreach(_app pcl_symmetry_compress pcl_symmetry_decompress pcl_symmetry_reconstruct)
   if(TARGET ${_app})
     target_link_libraries(${_app} PRIVATE pcl_symmetry::filters)
   endif()

@@ -1,14 +1,12 @@
 # Symmetry-based filters (thesis ch. 2.9): pcl_symmetry_filters, a library on top of
-# pcl_symmetry. For now the compression of ch. 2.9.3 (SymmetryCompressor, the .psym format of
-# docs/psym_format.md); reconstruction and editing will join it.
+# pcl_symmetry: compression (ch. 2.9.3, SymmetryCompressor and the .psym format of
+# docs/psym_format.md), reconstruction (ch. 2.9.2) and editing (ch. 2.9.1).
 include(GNUInstallDirs)
 include(GenerateExportHeader)
 
-add_library(pcl_symmetry_filters SHARED
-  src/psym_format.cpp
-  src/urshape_builder.cpp
-  src/reconstruction_error.cpp
-  src/symmetry_compressor.cpp)
+# Every filters/src/*.cpp is part of the library (one job per file).
+file(GLOB _filters_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(pcl_symmetry_filters SHARED ${_filters_sources})
 add_library(pcl_symmetry::filters ALIAS pcl_symmetry_filters)
 set_target_properties(pcl_symmetry_filters PROPERTIES
   VERSION ${PROJECT_VERSION}
