@@ -420,82 +420,6 @@ releaseAll (Occupancy& occupancy, const std::vector<int>& nodes)
       occupancy.release (node);
 }
 
-/** A mirror-symmetric piece (a window) fits its copies both ways; a mirrored instance is then
-  * replaced by the proper motion that explains at least as many sites. The proper candidates
-  * come from every pair of sites matched onto every pair of the instance's nodes (the sets are
-  * small: tens of sites). \return whether an instance changed. */
-constexpr double kProperShare = 0.6;
-
-bool
-preferProperMotions (const Context& context, Occupancy& occupancy, Growth& growth)
-{
-  if (!context.tolerances.allow_reflection)
-    return false;
-  const Tolerances& tol = context.tolerances;
-  bool changed = false;
-  std::vector<int> mapping, best_mapping;
-  for (std::size_t j = 1; j < growth.maps.size (); ++j) {
-    if (growth.transforms[j].topLeftCorner<3, 3> ().determinant () > 0.0)
-      continue;
-    const std::vector<int> nodes = growth.maps[j];
-    releaseAll (occupancy, nodes);
-    const std::size_t current = mapSites (context, occupancy, growth, growth.transforms[j], best_mapping);
-    releaseAll (occupancy, best_mapping);
-    std::size_t best_proper = 0;
-    Eigen::Matrix4d best_transform = growth.transforms[j];
-    bool found_proper = false;
-    for (std::size_t s = 0; s < growth.sites.size (); ++s)
-      for (std::size_t t = 0; t < growth.sites.size (); ++t) {
-        if (s == t)
-          continue;
-        const Site& u = growth.sites[s];
-        const Site& v = growth.sites[t];
-        const double length = (u.position - v.position).norm ();
-        const double scale = 0.5 * (context.graph->node (static_cast<std::size_t> (u.representative)).scale +
-                                    context.graph->node (static_cast<std::size_t> (v.representative)).scale);
-        for (const int n : nodes)
-          for (const int m : nodes) {
-            if (n < 0 || m < 0 || n == m)
-              continue;
-            if (std::abs ((position (context, n) - position (context, m)).norm () - length) >
-                    tol.epsilon * tol.position * scale ||
-                nodeTerm (context, u.representative, n) > tol.epsilon ||
-                nodeTerm (context, v.representative, m) > tol.epsilon)
-              continue;
-            Eigen::Matrix3Xd src (3, 2), dst (3, 2), src_normals (3, 2), dst_normals (3, 2);
-            src << u.position, v.position;
-            dst << position (context, n), position (context, m);
-            src_normals << u.normal, v.normal;
-            dst_normals << normal (context, n), normal (context, m);
-            RigidFitOptions options;
-            options.normal_weight = std::max (0.25 * length * length, 1e-12);
-            const RigidFit fit = fitRigidTransform (src, dst, src_normals, dst_normals, options);
-            if (!fit.valid)
-              continue;
-            const std::size_t count = mapSites (context, occupancy, growth, fit.transform, mapping);
-            releaseAll (occupancy, mapping);
-            if (count > best_proper || !found_proper) {
-              best_proper = count;
-              best_transform = fit.transform;
-              best_mapping = mapping;
-              found_proper = true;
-            }
-          }
-      }
-    if (found_proper && static_cast<double> (best_proper) >= kProperShare * static_cast<double> (current)) {
-      growth.transforms[j] = refit (context, growth.sites, best_mapping, best_transform);
-      growth.maps[j] = best_mapping;
-      changed = true;
-    }
-    else
-      growth.maps[j] = nodes;
-    for (const int node : growth.maps[j])
-      if (node >= 0)
-        occupancy.claim (node);
-  }
-  return changed;
-}
-
 /** Drop instances that match too little of the urshape (the first instance is kept: it is the
   * frame), then sites fewer than two instances share. \return false when the set is too
   * small. */
@@ -589,14 +513,7 @@ searchInstances (const Context& context, Occupancy& occupancy, std::mt19937& rng
         continue;
       // urshape -> source instance -> candidate
       const Eigen::Matrix4d guess = match.transform * growth.transforms[edge.instance];
-      std::size_t count = 0;
-      for (std::size_t s = 0; s < growth.sites.size (); ++s) {
-        mapping[s] = findSiteCounterpart (context, occupancy, true, growth.sites[s], guess);
-        if (mapping[s] >= 0) {
-          occupancy.claim (mapping[s]);
-          ++count;
-        }
-      }
+      const std::size_t count = mapSites (context, occupancy, growth, guess, mapping);
       bool accepted = count >= needed;
       Eigen::Matrix4d transform = guess;
       if (accepted) {
@@ -617,9 +534,7 @@ searchInstances (const Context& context, Occupancy& occupancy, std::mt19937& rng
         growth.transforms.push_back (transform);
       }
       else
-        for (const int node : mapping)
-          if (node >= 0)
-            occupancy.release (node);
+        releaseAll (occupancy, mapping);
     }
   }
 }
@@ -659,15 +574,9 @@ growInstanceSet (const Context& context, int seed_edge, Occupancy& occupancy, st
     return false;
   const Eigen::Vector3d centre = 0.5 * (position (context, a) + position (context, b));
   expandFeatures (context, centre, occupancy, growth);
-  if (preferProperMotions (context, occupancy, growth)) {
-    refitAll (context, growth);
-    expandFeatures (context, centre, occupancy, growth);
-  }
   if (!prune (context, occupancy, growth))
     return false;
   searchInstances (context, occupancy, rng, growth);
-  if (preferProperMotions (context, occupancy, growth))
-    refitAll (context, growth);
 
   set = MatchedSet ();
   set.seed_a = a;

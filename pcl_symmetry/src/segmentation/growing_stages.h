@@ -22,7 +22,9 @@ bool
 growOnGrid (Context& context, const GrowingProgress& progress);
 
 /** Ch. 2.5, "Improving the accuracy": re-estimate each non-reference instance's transform by
-  * point-to-plane ICP (PCL) of the reference region onto the instance's region. */
+  * point-to-plane ICP of the reference region onto the instance's region. Then a mirrored
+  * instance takes the proper motion (the set's most common linear part) when that explains its
+  * region at least 90 % as well: mirror-symmetric pieces (windows) match both ways. */
 void
 refineTransforms (Context& context);
 

@@ -7,7 +7,10 @@
   *
   * The linearised point-to-plane step is damped (Levenberg), so directions the geometry does
   * not constrain (a planar region slides in its plane) stay where the discrete match put them
-  * instead of making the system singular. */
+  * instead of making the system singular.
+  *
+  * Then mirrored instances of mirror-symmetric pieces get the proper motion that explains their
+  * region as well (preferProperMotions below). */
 
 #include "growing_stages.h"
 
@@ -108,6 +111,121 @@ alignRegion (const Context& context, const std::vector<int>& source, const std::
   return correction.cast<float> ();
 }
 
+/** Share of \a source (mapped by \a map) that lands within the distance tolerance of a point
+  * of \a tree (over \a target) with a normal within the normal tolerance. */
+double
+inlierShare (const Context& context, const std::vector<int>& source, const std::vector<int>& target,
+             const PointKdTree& tree, const Eigen::Affine3f& map)
+{
+  if (source.empty ())
+    return 0.0;
+  const auto& points = *context.points;
+  const float max_distance2 = context.tolerances.distance * context.tolerances.distance;
+  std::vector<PointKdTree::Match> found;
+  std::size_t inliers = 0;
+  for (const int s : source) {
+    const Eigen::Vector3f y = map * points[static_cast<std::size_t> (s)];
+    tree.nearestKSearch (y, 1, found);
+    if (found.empty () || found.front ().second > max_distance2)
+      continue;
+    const Eigen::Vector3f n = map.linear () * context.normals[static_cast<std::size_t> (s)];
+    const auto q = static_cast<std::size_t> (target[found.front ().first]);
+    inliers += std::abs (n.dot (context.normals[q])) >= context.tolerances.normal_cos;
+  }
+  return static_cast<double> (inliers) / static_cast<double> (source.size ());
+}
+
+/** A mirrored instance of a set whose other instances are mostly proper motions is replaced by
+  * the proper motion (with the set's most common linear part) that explains its region at
+  * least kProperShare as well: a mirror-symmetric piece (a window) fits both ways, and the
+  * keypoints, which recur in only half the copies, cannot tell which one is meant. The
+  * candidates put one seed point of the reference onto one of the instance's, then ICP. */
+constexpr double kProperShare = 0.9;
+constexpr std::size_t kScoringPoints = 1000;
+constexpr std::size_t kCandidateScoringPoints = 200;
+constexpr std::size_t kMaxSeeds = 32;
+
+void
+preferProperMotions (Context& context, const std::vector<std::vector<int>>& region, std::size_t min_points)
+{
+  const auto& points = *context.points;
+  for (const GrowSet& set : context.sets) {
+    if (set.members.size () < 2)
+      continue;
+    const int reference = set.members.front ();
+    // The most common proper linear part (the reference's identity included).
+    std::vector<Eigen::Matrix3f> proper;
+    std::vector<int> mirrored;
+    for (const int m : set.members) {
+      const Eigen::Matrix3f linear = context.relative (reference, m).linear ();
+      if (linear.determinant () > 0.0f)
+        proper.push_back (linear);
+      else if (region[static_cast<std::size_t> (m)].size () >= min_points)
+        mirrored.push_back (m);
+    }
+    if (mirrored.empty () || region[static_cast<std::size_t> (reference)].size () < min_points)
+      continue;
+    const float angle_cos = context.tolerances.normal_cos;
+    std::size_t best_votes = 0;
+    Eigen::Matrix3f consensus = Eigen::Matrix3f::Identity ();
+    for (const Eigen::Matrix3f& candidate : proper) {
+      std::size_t votes = 0;
+      for (const Eigen::Matrix3f& other : proper)
+        votes += ((candidate * other.transpose ()).trace () - 1.0f) / 2.0f >= angle_cos;
+      if (votes > best_votes) {
+        best_votes = votes;
+        consensus = candidate;
+      }
+    }
+    const std::vector<int> source = subsample (region[static_cast<std::size_t> (reference)], kScoringPoints);
+    const std::vector<int> quick = subsample (source, kCandidateScoringPoints);
+    const std::vector<int> reference_seeds = subsample (context.instances[static_cast<std::size_t> (reference)].seeds, kMaxSeeds);
+    std::vector<Eigen::Affine3f> switched (mirrored.size ());
+    std::vector<char> better (mirrored.size (), 0);
+#pragma omp parallel for schedule(dynamic, 1) num_threads (context.threads)
+    for (long k = 0; k < static_cast<long> (mirrored.size ()); ++k) {
+      const int m = mirrored[static_cast<std::size_t> (k)];
+      const std::vector<int> target = subsample (region[static_cast<std::size_t> (m)], kMaxTargetPoints);
+      std::vector<Eigen::Vector3f> target_points;
+      for (const int t : target)
+        target_points.push_back (points[static_cast<std::size_t> (t)]);
+      const PointKdTree tree (target_points);
+      const double current = inlierShare (context, source, target, tree, context.relative (reference, m));
+      double best_quick = -1.0;
+      Eigen::Affine3f best_map = Eigen::Affine3f::Identity ();
+      for (const int a : reference_seeds)
+        for (const int b : subsample (context.instances[static_cast<std::size_t> (m)].seeds, kMaxSeeds)) {
+          Eigen::Affine3f map = Eigen::Affine3f::Identity ();
+          map.linear () = consensus;
+          map.translation () = points[static_cast<std::size_t> (b)] - consensus * points[static_cast<std::size_t> (a)];
+          const double share = inlierShare (context, quick, target, tree, map);
+          if (share > best_quick) {
+            best_quick = share;
+            best_map = map;
+          }
+        }
+      if (best_quick < 0.0)
+        continue;
+      bool ok = false;
+      const Eigen::Affine3f correction = alignRegion (context, subsample (source, kMaxSourcePoints), target, best_map, ok);
+      const Eigen::Affine3f map = ok ? Eigen::Affine3f (correction * best_map) : best_map;
+      const double share = inlierShare (context, source, target, tree, map);
+      if (share >= kProperShare * current && share > 0.0) {
+        switched[static_cast<std::size_t> (k)] =
+            map * context.instances[static_cast<std::size_t> (reference)].from_urshape;
+        better[static_cast<std::size_t> (k)] = 1;
+      }
+    }
+    for (std::size_t k = 0; k < mirrored.size (); ++k)
+      if (better[k]) {
+        GrowInstance& instance = context.instances[static_cast<std::size_t> (mirrored[k])];
+        instance.from_urshape = switched[k];
+        instance.refined = true;
+        updateInverse (instance);
+      }
+  }
+}
+
 } // namespace
 
 void
@@ -164,6 +282,7 @@ refineTransforms (Context& context)
       instance.refined = true;
       updateInverse (instance);
     }
+  preferProperMotions (context, region, min_points);
 }
 
 } // namespace growing_detail

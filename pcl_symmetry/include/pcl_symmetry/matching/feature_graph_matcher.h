@@ -42,17 +42,12 @@ namespace pcl_symmetry {
   *    and missing counterparts searched again after each site; until nothing grows. A site
   *    may come from any instance, so the first instance can lack some sites: on scans a
   *    keypoint recurs in only about half the copies of a window;
-  * 5. mirror preference (with reflections allowed): a mirror-symmetric piece (a window)
-  *    matches its copies both ways, and the scan's occlusions make the mirrored fit explain
-  *    more keypoints. A mirrored instance is replaced by the best proper motion found from
-  *    pairs of sites onto pairs of its features when that motion explains at least 60 % as
-  *    many sites (mirrored glyphs, which are not symmetric, keep their reflection);
-  * 6. instance search: random edges between two sites of one instance are matched again
+  * 5. instance search: random edges between two sites of one instance are matched again
   *    among the free features and accepted when the urshape maps onto them (half the feature
   *    support share of the sites, and min features) where no instance is yet (recovers
   *    instances whose seed edge dropped out, ch. 2.4.5 "search for them in the remaining
   *    data");
-  * 7. pattern expansion: steps 2-6 again on the features no set has used, until no seed is
+  * 6. pattern expansion: steps 2-5 again on the features no set has used, until no seed is
   *    left or max consecutive seeds fail.
   * The iteration's score is sum over sets of (instances x their matched features, each
   * instance's weighted by the share of the urshape it matches); the best of the

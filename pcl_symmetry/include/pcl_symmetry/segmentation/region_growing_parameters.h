@@ -91,7 +91,10 @@ struct PCL_SYMMETRY_EXPORT RegionGrowingParameters
   double min_seed_support = 0.5;
 
   /** Re-estimate every instance's transform with ICP once its region has grown (ch. 2.5,
-    * "Improving the accuracy"), then grow again with the refined transforms. */
+    * "Improving the accuracy"), then grow again with the refined transforms. A mirrored
+    * instance then also takes the proper motion with its set's most common linear part when
+    * that explains its region at least 90 % as well (a mirror-symmetric window matches both
+    * ways; the keypoints cannot tell which is meant). */
   bool refine_transforms = true;
 
   /** ICP runs when an instance has at least this many points. */
