@@ -10,6 +10,7 @@
   * the sizes and the reconstruction error of the covered points. */
 
 #include "common/app_main.h"
+#include "common/symmetry_input.h"
 
 #include <pcl_symmetry/common/errors.h>
 #include <pcl_symmetry/filters/psym_format.h>
@@ -35,28 +36,6 @@ namespace fs = std::filesystem;
 namespace {
 
 const char* const kAppName = "pcl_symmetry_compress";
-
-/** The symmetry set of \a path with point_indices: from its "points" lists, else from the
-  * labels.pcd beside it. \throws pcl_symmetry::InputError naming the file. */
-pcl_symmetry::SymmetrySet
-readSymmetryWithPoints (const std::string& path)
-{
-  pcl_symmetry::SymmetrySet symmetry = pcl_symmetry::readSymmetryFile (path);
-  bool missing = false;
-  for (const auto& set : symmetry.instance_sets)
-    for (const auto& instance : set.instances)
-      missing = missing || (instance.point_indices.empty () && instance.num_points > 0);
-  if (!missing)
-    return symmetry;
-  const fs::path dir = fs::path (path).parent_path ();
-  const fs::path labels = dir / "labels.pcd";
-  std::error_code error;
-  if (fs::path (path).filename () != "symmetry.json" || !fs::exists (labels, error))
-    throw pcl_symmetry::InputError (
-        path + ": instances list no \"points\" and there is no labels.pcd beside it to give "
-               "them");
-  return pcl_symmetry::readDetectionOutput (dir.empty () ? "." : dir.string ()).symmetry;
-}
 
 /** The size of \a cloud written by pcl::io::savePCDFileBinary: header plus packed fields. */
 template <typename PointT>
@@ -178,7 +157,7 @@ main (int argc, char** argv)
 
     pcl_symmetry::apps::StageTimer timer;
     const pcl_symmetry::Scan scan = pcl_symmetry::readScan (input);
-    pcl_symmetry::SymmetrySet symmetry = readSymmetryWithPoints (symmetry_path);
+    pcl_symmetry::SymmetrySet symmetry = pcl_symmetry::apps::readSymmetryWithPoints (symmetry_path);
     const std::string problem = symmetry.validate (scan.cloud->size ());
     if (!problem.empty ())
       throw pcl_symmetry::InputError (symmetry_path + ": " + problem + " (for " + input +

@@ -52,3 +52,13 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_detect_quality.cpp)
     PCL_SYMMETRY_BENCH_ANNOTATION="${CMAKE_CURRENT_SOURCE_DIR}/data/cgal_building_arched_windows.json")
   pcl_symmetry_set_warnings(bench_detect_quality)
 endif()
+
+# Issue #6: symmetry-based reconstruction (SymmetricReconstruction) against ground truth on
+# generated facades (denoising, hole filling, super-resolution; pcl::MovingLeastSquares as a
+# baseline, header-only) and density / coverage on the real scans, with times.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_reconstruction.cpp AND TARGET pcl_symmetry_filters)
+  add_executable(bench_reconstruction bench_reconstruction.cpp)
+  target_link_libraries(bench_reconstruction PRIVATE pcl_symmetry_bench_common
+    pcl_symmetry::filters)
+  pcl_symmetry_set_warnings(bench_reconstruction)
+endif()

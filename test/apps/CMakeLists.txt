@@ -26,3 +26,12 @@ if(TARGET pcl_symmetry_compress AND TARGET pcl_symmetry_decompress)
   add_dependencies(test_compress_app pcl_symmetry_compress pcl_symmetry_decompress)
   set_tests_properties(test_compress_app PROPERTIES TIMEOUT 300)
 endif()
+
+# Symmetry-based reconstruction through its app (issue #6).
+if(TARGET pcl_symmetry_reconstruct)
+  pcl_symmetry_add_test(test_reconstruct_app test_reconstruct_app.cpp
+    ARGS $<TARGET_FILE:pcl_symmetry_reconstruct>)
+  target_link_libraries(test_reconstruct_app PRIVATE pcl_symmetry::filters)
+  add_dependencies(test_reconstruct_app pcl_symmetry_reconstruct)
+  set_tests_properties(test_reconstruct_app PROPERTIES TIMEOUT 300)
+endif()
