@@ -19,6 +19,8 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <numeric>
+#include <random>
 #include <set>
 #include <sstream>
 #include <string>
@@ -672,6 +674,119 @@ TEST_F (FeatureGraphMatcherTest, NoisyPositionsNormalsAndDescriptors)
       EXPECT_LT (instance.rms, 0.05);
     }
     expectSetMatchesTruth (scene, *graph, set, 5.0, 0.05, 1.0, 1.0);
+  }
+}
+
+namespace {
+
+/** \a scene with every copy keeping only \a keep of the motif's features, a different random
+  * subset per copy (drawn with \a seed); outliers are kept. Nodes are renumbered. */
+ConstellationScene
+keepSubsetPerCopy (const ConstellationScene& scene, int keep, std::uint32_t seed)
+{
+  const int m = static_cast<int> (scene.motif_positions.size ());
+  std::mt19937 rng (seed);
+  std::vector<std::vector<bool>> kept (scene.truth.size (), std::vector<bool> (static_cast<std::size_t> (m), false));
+  for (auto& copy : kept) {
+    std::vector<int> order (static_cast<std::size_t> (m));
+    std::iota (order.begin (), order.end (), 0);
+    std::shuffle (order.begin (), order.end (), rng);
+    for (int k = 0; k < keep && k < m; ++k)
+      copy[static_cast<std::size_t> (order[static_cast<std::size_t> (k)])] = true;
+  }
+  ConstellationScene out = scene;
+  out.nodes.clear ();
+  out.copy_of.clear ();
+  out.motif_feature.clear ();
+  out.copy_sizes.assign (scene.truth.size (), 0);
+  for (std::size_t i = 0; i < scene.nodes.size (); ++i) {
+    const int c = scene.copy_of[i], f = scene.motif_feature[i];
+    if (c >= 0 && !kept[static_cast<std::size_t> (c)][static_cast<std::size_t> (f)])
+      continue;
+    out.nodes.push_back (scene.nodes[i]);
+    out.nodes.back ().source_index = static_cast<int> (out.nodes.size ()) - 1;
+    out.copy_of.push_back (c);
+    out.motif_feature.push_back (f);
+    if (c >= 0)
+      ++out.copy_sizes[static_cast<std::size_t> (c)];
+  }
+  return out;
+}
+
+} // namespace
+
+TEST_F (FeatureGraphMatcherTest, UrshapeGainsSitesTheFirstInstanceLacks)
+{
+  // 8 rotated copies of a 12-feature motif, far apart; every copy keeps its own random 8 of
+  // the 12 features (67 %), so no copy has the whole motif and the first instance lacks
+  // features that other copies have: those must still become sites of the urshape.
+  // Seeds 1-60 were swept (urshapes of 8-12 sites, 1-4 more than the first instance has);
+  // seed 30 is the one that gives a second set (of copies 4, 5, 7).
+  const int copies = 8, motif = 12, keep = 8;
+  for (const std::uint32_t seed : {1u, 2u, 3u, 4u, 30u}) {
+    SCOPED_TRACE ("scene seed " + std::to_string (seed));
+    ConstellationOptions options;
+    options.seed = seed;
+    options.motif_features = motif;
+    const ConstellationScene scene =
+        keepSubsetPerCopy (buildConstellationScene (rotatedCopies (seed + 100, copies, 4.0), options), keep, seed + 200);
+    ASSERT_EQ (scene.nodes.size (), static_cast<std::size_t> (copies * keep));
+    const auto graph = makeGraph (scene, 12);
+    FeatureGraphMatcher matcher;
+    const MatchRun run = runMatcher (matcher, graph);
+    SCOPED_TRACE (describe (scene, *graph, run.result));
+    ASSERT_TRUE (run.ok);
+    // (c) structural invariants.
+    expectWellFormed (run.result, *graph, matcher);
+    // Features that only a few copies share may form a further, smaller set of those copies
+    // (a site needs the feature support share, 4 of the 8); every set must still be true.
+    for (std::size_t s = 0; s < run.result.sets.size (); ++s) {
+      SCOPED_TRACE ("set " + std::to_string (s));
+      expectSetMatchesTruth (scene, *graph, run.result.sets[s], 1.0, 0.01, 1.0, 1.0);
+    }
+    const int main = largestSet (run.result);
+    ASSERT_GE (main, 0);
+    const MatchedSet& set = run.result.sets[static_cast<std::size_t> (main)];
+
+    // (a) every copy is an instance, with the true transform and correspondences.
+    ASSERT_EQ (set.instances.size (), static_cast<std::size_t> (copies));
+    std::set<int> all;
+    for (int c = 0; c < copies; ++c)
+      all.insert (c);
+    EXPECT_EQ (copiesOf (scene, *graph, set), all);
+
+    // (b) the urshape has more sites than the first instance has features ...
+    const MatchedInstance& first = set.instances.front ();
+    const std::size_t sites = first.features.size ();
+    EXPECT_GT (sites, first.num_matched) << "no site was added from another copy";
+    EXPECT_LE (first.num_matched, static_cast<std::size_t> (keep));
+    EXPECT_LE (sites, static_cast<std::size_t> (motif));
+    // ... and each site is one motif feature in every instance that has it; the sites the
+    // first instance lacks are features its copy really does not have.
+    const int first_copy = analyse (scene, *graph, set).front ().copy;
+    ASSERT_GE (first_copy, 0);
+    std::set<int> first_copy_features;
+    for (std::size_t i = 0; i < scene.nodes.size (); ++i)
+      if (scene.copy_of[i] == first_copy)
+        first_copy_features.insert (scene.motif_feature[i]);
+    std::set<int> site_features;
+    for (std::size_t s = 0; s < sites; ++s) {
+      std::set<int> features;
+      std::size_t holders = 0;
+      for (const MatchedInstance& instance : set.instances)
+        if (instance.features[s] >= 0) {
+          features.insert (scene.motif_feature[static_cast<std::size_t> (instance.features[s])]);
+          ++holders;
+        }
+      ASSERT_EQ (features.size (), 1u) << "site " << s << " pairs different motif features";
+      EXPECT_GE (holders, 2u) << "site " << s;
+      const int feature = *features.begin ();
+      EXPECT_TRUE (site_features.insert (feature).second) << "motif feature " << feature << " is two sites";
+      if (first.features[s] < 0) {
+        EXPECT_EQ (first_copy_features.count (feature), 0u)
+            << "site " << s << " (motif feature " << feature << ") was in the first copy but not matched";
+      }
+    }
   }
 }
 

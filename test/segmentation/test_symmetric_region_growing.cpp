@@ -15,8 +15,11 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <random>
 #include <set>
@@ -247,6 +250,283 @@ TEST (SymmetricRegionGrowing, RegionsAreDisjointAndTheSameAtAnyThreadCount)
       for (const int p : region.indices)
         EXPECT_TRUE (seen.insert (p).second) << "point " << p << " in two regions";
     EXPECT_EQ (seen.size (), two.statistics.points_covered);
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Mirrored instances after ICP refinement (preferProperMotions): small height-field pieces,
+// far apart, built here so that which motions fit is known exactly.
+
+namespace {
+
+/** A piece of surface in its own frame: z = height (x, y) where inside (x, y), within the
+  * rectangle [-half.x, half.x] x [-half.y, half.y] (metres). */
+struct Piece
+{
+  Eigen::Vector2d half;
+  std::function<bool (double, double)> inside;
+  std::function<double (double, double)> height;
+
+  Eigen::Vector3d
+  point (double x, double y) const
+  {
+    return {x, y, height (x, y)};
+  }
+  Eigen::Vector3d
+  normal (double x, double y) const
+  {
+    const double d = 1e-5;
+    const double dx = (height (x + d, y) - height (x - d, y)) / (2 * d);
+    const double dy = (height (x, y + d) - height (x, y - d)) / (2 * d);
+    return Eigen::Vector3d (-dx, -dy, 1.0).normalized ();
+  }
+};
+
+/** cos^2 (pi u / 2) on [-1, 1], 0 outside: a smooth bump profile with flat ends. */
+double
+bumpProfile (double u)
+{
+  if (std::abs (u) >= 1.0)
+    return 0.0;
+  const double c = std::cos (M_PI * u / 2.0);
+  return c * c;
+}
+
+/** Mirror symmetric about x = 0 (and y = 0): a smooth box-like bump, 0.6 x 0.4 m, 0.1 m high. */
+Piece
+symmetricBump ()
+{
+  Piece piece;
+  piece.half = Eigen::Vector2d (0.3, 0.2);
+  piece.inside = [] (double, double) { return true; };
+  piece.height = [] (double x, double y) { return 0.1 * bumpProfile (x / 0.3) * bumpProfile (y / 0.2); };
+  return piece;
+}
+
+/** No mirror symmetry: an L-shaped footprint (a long arm along x, a short one up at its left
+  * end) with a bump on the right end of the long arm. */
+Piece
+lShapedBump ()
+{
+  Piece piece;
+  piece.half = Eigen::Vector2d (0.3, 0.25);
+  piece.inside = [] (double x, double y) { return y <= -0.05 || x <= -0.15; };
+  piece.height = [] (double x, double y) {
+    return 0.08 * std::exp (-((x - 0.15) * (x - 0.15) + (y + 0.125) * (y + 0.125)) / 0.006);
+  };
+  return piece;
+}
+
+/** The reflection across the plane x = 0 of the piece's frame, then \a motion. */
+Eigen::Matrix4d
+mirroredInX (const Eigen::Matrix4d& motion)
+{
+  Eigen::Matrix4d m = Eigen::Matrix4d::Identity ();
+  m (0, 0) = -1.0;
+  return motion * m;
+}
+
+Eigen::Matrix4d
+translated (double x, double y, double z)
+{
+  Eigen::Matrix4d t = Eigen::Matrix4d::Identity ();
+  t.topRightCorner<3, 1> () = Eigen::Vector3d (x, y, z);
+  return t;
+}
+
+/** One copy of \a piece per placement (piece frame -> scene), each sampled on its own jittered
+  * grid of \a spacing; the truth is one set, transforms placement_i placement_0^-1. */
+Scene
+piecesScene (const Piece& piece, const std::vector<Eigen::Matrix4d>& placements, double spacing,
+             std::uint32_t seed)
+{
+  std::mt19937 rng (seed);
+  std::uniform_real_distribution<double> jitter (-0.3 * spacing, 0.3 * spacing);
+  Scene scene;
+  pcl_symmetry::InstanceSet set;
+  set.id = 1;
+  set.name = "piece";
+  for (std::size_t c = 0; c < placements.size (); ++c) {
+    pcl_symmetry::Instance instance;
+    instance.id = static_cast<int> (c) + 1;
+    instance.transform = placements[c] * placements.front ().inverse ();
+    const Eigen::Matrix3d linear = placements[c].topLeftCorner<3, 3> ();
+    for (double gx = -piece.half.x (); gx <= piece.half.x () + 1e-9; gx += spacing)
+      for (double gy = -piece.half.y (); gy <= piece.half.y () + 1e-9; gy += spacing) {
+        const double x = gx + jitter (rng), y = gy + jitter (rng);
+        if (!piece.inside (x, y))
+          continue;
+        const Eigen::Vector3d p = linear * piece.point (x, y) + placements[c].topRightCorner<3, 1> ();
+        const Eigen::Vector3d n = linear * piece.normal (x, y);
+        instance.point_indices.push_back (static_cast<int> (scene.cloud->size ()));
+        scene.cloud->push_back (pcl::PointXYZ (static_cast<float> (p.x ()), static_cast<float> (p.y ()),
+                                               static_cast<float> (p.z ())));
+        scene.normals->push_back (pcl::Normal (static_cast<float> (n.x ()), static_cast<float> (n.y ()),
+                                               static_cast<float> (n.z ())));
+      }
+    instance.num_points = instance.point_indices.size ();
+    set.instances.push_back (instance);
+  }
+  scene.truth.instance_sets.push_back (set);
+  scene.truth.num_input_points = scene.cloud->size ();
+  return scene;
+}
+
+/** Growing seeds as a matcher would give them: transforms \a given (urshape = copy 0's frame)
+  * and, for every instance, the points of its copy nearest to the images of \a features
+  * (urshape frame) under its given transform. */
+SymmetrySet
+seedsWithTransforms (const Scene& scene, const std::vector<Eigen::Matrix4d>& given,
+                     const std::vector<Eigen::Vector3d>& features)
+{
+  SymmetrySet seeds = scene.truth;
+  auto& instances = seeds.instance_sets.front ().instances;
+  for (std::size_t j = 0; j < instances.size (); ++j) {
+    auto& instance = instances[j];
+    instance.transform = given[j];
+    instance.feature_indices.clear ();
+    for (const Eigen::Vector3d& f : features) {
+      const Eigen::Vector3f where = (given[j].topLeftCorner<3, 3> () * f + given[j].topRightCorner<3, 1> ()).cast<float> ();
+      int best = -1;
+      float best_distance = std::numeric_limits<float>::max ();
+      for (const int p : instance.point_indices) {
+        const float d = ((*scene.cloud)[static_cast<std::size_t> (p)].getVector3fMap () - where).norm ();
+        if (d < best_distance) {
+          best_distance = d;
+          best = p;
+        }
+      }
+      instance.feature_indices.push_back (best);
+    }
+    instance.point_indices.clear ();
+    instance.num_points = 0;
+  }
+  return seeds;
+}
+
+/** Largest displacement between \a transform and \a truth over the points of \a region
+  * (indices of \a scene's reference copy, the urshape frame). */
+double
+transformError (const Scene& scene, const std::vector<int>& region, const Eigen::Matrix4d& transform,
+                const Eigen::Matrix4d& truth)
+{
+  double worst = 0.0;
+  for (const int p : region) {
+    const Eigen::Vector4d x ((*scene.cloud)[static_cast<std::size_t> (p)].x, (*scene.cloud)[static_cast<std::size_t> (p)].y,
+                             (*scene.cloud)[static_cast<std::size_t> (p)].z, 1.0);
+    worst = std::max (worst, ((transform - truth) * x).head<3> ().norm ());
+  }
+  return worst;
+}
+
+/** Share of the points of true instance \a j that the result gives to instance \a j. */
+double
+coveredShare (const Scene& scene, const SymmetrySet& result, std::size_t j)
+{
+  const auto& truth = scene.truth.instance_sets.front ().instances[j].point_indices;
+  const auto& found = result.instance_sets.front ().instances[j].point_indices;
+  const std::set<int> mine (found.begin (), found.end ());
+  std::size_t hit = 0;
+  for (const int p : truth)
+    hit += mine.count (p);
+  return truth.empty () ? 0.0 : double (hit) / double (truth.size ());
+}
+
+double
+determinant (const Eigen::Matrix4d& transform)
+{
+  return transform.topLeftCorner<3, 3> ().determinant ();
+}
+
+constexpr double kPieceSpacing = 0.01;
+
+} // namespace
+
+TEST (SymmetricRegionGrowing, MirroredSeedOfASymmetricPieceTakesTheProperMotion)
+{
+  // Three translated copies of a mirror-symmetric bump. Copy 2 is given the mirrored transform
+  // that also maps the piece onto it (the reflection across the copy's symmetry plane after
+  // the translation); after refinement it must be the proper translation. (Sampling seeds
+  // 1-12 were swept: largest displacement from the truth 3e-5 m, both methods.)
+  const std::vector<Eigen::Matrix4d> placements = {translated (0, 0, 0), translated (1.23, 0.07, 0.02),
+                                                   translated (2.41, -0.05, 0.11)};
+  const Scene scene = piecesScene (symmetricBump (), placements, kPieceSpacing, 7);
+  const std::vector<Eigen::Matrix4d> given = {placements[0], placements[1], mirroredInX (placements[2])};
+  ASSERT_LT (determinant (given[2]), 0.0);
+  // Features in mirror pairs, as a keypoint detector finds them on a symmetric piece.
+  const Piece piece = symmetricBump ();
+  const std::vector<Eigen::Vector3d> features = {piece.point (-0.15, 0.08), piece.point (0.15, 0.08),
+                                                 piece.point (-0.1, -0.1), piece.point (0.1, -0.1)};
+  const SymmetrySet seeds = seedsWithTransforms (scene, given, features);
+  const auto& reference = scene.truth.instance_sets.front ().instances.front ().point_indices;
+  for (const GrowingMethod method : {GrowingMethod::point_wise, GrowingMethod::grid}) {
+    SCOPED_TRACE (pcl_symmetry::toString (method));
+    const Grown g = grow (scene, seeds, method);
+    print ("symmetric piece, mirrored seed, " + pcl_symmetry::toString (method), score (scene, g.result), g);
+    ASSERT_EQ (g.result.instance_sets.size (), 1u);
+    const auto& instances = g.result.instance_sets.front ().instances;
+    ASSERT_EQ (instances.size (), 3u);
+    EXPECT_EQ (g.result.validate (scene.cloud->size ()), "");
+    for (std::size_t j = 0; j < 3; ++j)
+      EXPECT_GE (coveredShare (scene, g.result, j), 0.9) << "instance " << j;
+    // The mirrored instance took the proper motion: the true translation.
+    const Eigen::Matrix4d& switched = instances[2].transform;
+    EXPECT_NEAR (determinant (switched), 1.0, 1e-4);
+    const double error = transformError (scene, reference, switched, placements[2]);
+    std::cout << "  instance 2: det " << determinant (switched) << ", largest displacement from the truth "
+              << error << " m" << std::endl;
+    EXPECT_LT (error, 0.2 * kPieceSpacing);
+    // The proper copy stays proper and accurate.
+    EXPECT_NEAR (determinant (instances[1].transform), 1.0, 1e-4);
+    EXPECT_LT (transformError (scene, reference, instances[1].transform, placements[1]), 0.2 * kPieceSpacing);
+  }
+
+  // Without the refinement the given (mirrored) transform is kept: the switch is its doing.
+  SymmetricRegionGrowing<pcl::PointXYZ, pcl::Normal> growing;
+  growing.setInputCloud (scene.cloud);
+  growing.setInputNormals (scene.normals);
+  growing.setSymmetry (seeds);
+  pcl_symmetry::RegionGrowingParameters parameters = growing.getParameters ();
+  parameters.refine_transforms = false;
+  growing.setParameters (parameters);
+  std::vector<pcl::PointIndices> regions;
+  growing.extract (regions);
+  ASSERT_EQ (growing.getResult ().instance_sets.size (), 1u);
+  EXPECT_LT (determinant (growing.getResult ().instance_sets.front ().instances[2].transform), 0.0);
+}
+
+TEST (SymmetricRegionGrowing, MirroredCopyOfAnAsymmetricPieceStaysMirrored)
+{
+  // An L-shaped bump (no mirror symmetry), a translated copy and a true mirror image, each
+  // given its correct transform: no proper motion explains the mirror image (a translation
+  // overlaps at most about 60 % of the L with its mirror image), so it stays. (Sampling seeds
+  // 1-12 were swept: largest displacement from the truth 2.3e-4 m, both methods.)
+  const Eigen::Matrix4d mirror = mirroredInX (translated (2.37, 0.06, 0.09));
+  const std::vector<Eigen::Matrix4d> placements = {translated (0, 0, 0), translated (1.21, -0.04, 0.03), mirror};
+  const Scene scene = piecesScene (lShapedBump (), placements, kPieceSpacing, 8);
+  const Piece piece = lShapedBump ();
+  const std::vector<Eigen::Vector3d> features = {piece.point (0.15, -0.125), piece.point (-0.05, -0.15),
+                                                 piece.point (-0.22, 0.15), piece.point (-0.22, -0.1)};
+  const SymmetrySet seeds = seedsWithTransforms (scene, placements, features);
+  const auto& reference = scene.truth.instance_sets.front ().instances.front ().point_indices;
+  for (const GrowingMethod method : {GrowingMethod::point_wise, GrowingMethod::grid}) {
+    SCOPED_TRACE (pcl_symmetry::toString (method));
+    const Grown g = grow (scene, seeds, method);
+    print ("asymmetric piece, mirrored copy, " + pcl_symmetry::toString (method), score (scene, g.result), g);
+    ASSERT_EQ (g.result.instance_sets.size (), 1u);
+    const auto& instances = g.result.instance_sets.front ().instances;
+    ASSERT_EQ (instances.size (), 3u);
+    EXPECT_EQ (g.result.validate (scene.cloud->size ()), "");
+    for (std::size_t j = 0; j < 3; ++j)
+      EXPECT_GE (coveredShare (scene, g.result, j), 0.9) << "instance " << j;
+    const Eigen::Matrix4d& kept = instances[2].transform;
+    EXPECT_NEAR (determinant (kept), -1.0, 1e-4);
+    const double error = transformError (scene, reference, kept, mirror);
+    std::cout << "  instance 2: det " << determinant (kept) << ", largest displacement from the truth "
+              << error << " m" << std::endl;
+    EXPECT_LT (error, 0.2 * kPieceSpacing);
+    EXPECT_NEAR (determinant (instances[1].transform), 1.0, 1e-4);
+    EXPECT_LT (transformError (scene, reference, instances[1].transform, placements[1]), 0.2 * kPieceSpacing);
   }
 }
 
