@@ -157,26 +157,7 @@ main (int argc, char** argv)
 
     pcl_symmetry::apps::StageTimer timer;
     const pcl_symmetry::Scan scan = pcl_symmetry::readScan (input);
-    pcl_symmetry::SymmetrySet symmetry = pcl_symmetry::apps::readSymmetryWithPoints (symmetry_path);
-    const std::string problem = symmetry.validate (scan.cloud->size ());
-    if (!problem.empty ())
-      throw pcl_symmetry::InputError (symmetry_path + ": " + problem + " (for " + input +
-                                      " of " + std::to_string (scan.cloud->size ()) +
-                                      " points)");
-    if (symmetry.num_input_points != 0 && symmetry.num_input_points != scan.cloud->size ())
-      throw pcl_symmetry::InputError (
-          symmetry_path + ": num_input_points is " + std::to_string (symmetry.num_input_points) +
-          " but " + input + " has " + std::to_string (scan.cloud->size ()) + " points");
-    // The transforms in the scan's local frame (its own recentring).
-    if (symmetry.offset != scan.offset) {
-      for (auto& set : symmetry.instance_sets)
-        for (auto& instance : set.instances)
-          instance.transform = symmetry.toFileFrame (instance.transform);
-      symmetry.offset = scan.offset;
-      for (auto& set : symmetry.instance_sets)
-        for (auto& instance : set.instances)
-          instance.transform = symmetry.toLocalFrame (instance.transform);
-    }
+    pcl_symmetry::SymmetrySet symmetry = pcl_symmetry::apps::readSymmetryForScan (symmetry_path, input, scan);
     std::cout << "Input: " << input << " (" << symmetry.instance_sets.size ()
               << " instance sets, " << symmetry.numInstances () << " instances from "
               << symmetry_path << ")\nRead ";

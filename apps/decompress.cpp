@@ -9,6 +9,7 @@
   * point indices of OUT.pcd ("points"). */
 
 #include "common/app_main.h"
+#include "common/file_frame_blob.h"
 
 #include <pcl_symmetry/common/errors.h>
 #include <pcl_symmetry/filters/psym_format.h>
@@ -31,55 +32,19 @@ const char* const kAppName = "pcl_symmetry_decompress";
 pcl::PCLPointCloud2
 toBlob (const pcl_symmetry::DecompressionResult<pcl::PointXYZRGBL>& restored, bool color)
 {
-  const Eigen::Vector3d offset = restored.symmetry.offset;
-  const bool wide = !offset.isZero ();
-  const std::uint8_t coordinate =
-      wide ? pcl::PCLPointField::FLOAT64 : pcl::PCLPointField::FLOAT32;
-  const std::uint32_t coordinate_size = wide ? 8 : 4;
-  pcl::PCLPointCloud2 blob;
-  std::uint32_t at = 0;
-  const auto add = [&] (const char* name, std::uint8_t type, std::uint32_t size) {
-    pcl::PCLPointField field;
-    field.name = name;
-    field.offset = at;
-    field.datatype = type;
-    field.count = 1;
-    blob.fields.push_back (field);
-    at += size;
-  };
-  add ("x", coordinate, coordinate_size);
-  add ("y", coordinate, coordinate_size);
-  add ("z", coordinate, coordinate_size);
-  if (color)
-    add ("rgb", pcl::PCLPointField::FLOAT32, 4);
-  add ("label", pcl::PCLPointField::UINT32, 4);
-  blob.point_step = at;
-  blob.width = static_cast<std::uint32_t> (restored.cloud->size ());
-  blob.height = 1;
-  blob.row_step = blob.point_step * blob.width;
-  blob.is_dense = restored.cloud->is_dense;
-  blob.data.resize (static_cast<std::size_t> (blob.row_step));
+  pcl_symmetry::apps::FileFrameBlob blob (restored.symmetry.offset);
+  const std::uint32_t rgb = color ? blob.addField ("rgb", pcl::PCLPointField::FLOAT32, 4) : 0;
+  const std::uint32_t label = blob.addField ("label", pcl::PCLPointField::UINT32, 4);
+  blob.resize (restored.cloud->size (), restored.cloud->is_dense);
   for (std::size_t i = 0; i < restored.cloud->size (); ++i) {
     const pcl::PointXYZRGBL& p = (*restored.cloud)[i];
-    std::uint8_t* out = blob.data.data () + i * blob.point_step;
-    const float local[3] = {p.x, p.y, p.z};
-    for (int d = 0; d < 3; ++d) {
-      if (wide) {
-        const double value = offset[d] + static_cast<double> (local[d]);
-        std::memcpy (out + d * 8, &value, 8);
-      }
-      else
-        std::memcpy (out + d * 4, &local[d], 4);
-    }
-    std::uint32_t next = 3 * coordinate_size;
-    if (color) {
-      std::memcpy (out + next, &p.rgba, 4);
-      next += 4;
-    }
-    const std::uint32_t label = restored.instance_ids[i];
-    std::memcpy (out + next, &label, 4);
+    blob.setPosition (i, p.x, p.y, p.z);
+    if (color)
+      blob.setBytes (i, rgb, &p.rgba, 4);
+    const std::uint32_t id = restored.instance_ids[i];
+    blob.setBytes (i, label, &id, 4);
   }
-  return blob;
+  return blob.blob ();
 }
 
 } // namespace

@@ -13,6 +13,7 @@
   * that fill surface the instance had no point on. */
 
 #include "common/app_main.h"
+#include "common/file_frame_blob.h"
 #include "common/symmetry_input.h"
 
 #include <pcl_symmetry/common/errors.h>
@@ -43,65 +44,30 @@ pcl::PCLPointCloud2
 toBlob (const pcl_symmetry::ReconstructionResult<pcl::PointXYZRGBNormal>& result,
         const Eigen::Vector3d& offset, bool color, bool normals)
 {
-  const bool wide = !offset.isZero ();
-  const std::uint32_t coordinate_size = wide ? 8 : 4;
-  pcl::PCLPointCloud2 blob;
-  std::uint32_t at = 0;
-  const auto add = [&] (const char* name, std::uint8_t type, std::uint32_t size) {
-    pcl::PCLPointField field;
-    field.name = name;
-    field.offset = at;
-    field.datatype = type;
-    field.count = 1;
-    blob.fields.push_back (field);
-    at += size;
-  };
-  const std::uint8_t coordinate = wide ? pcl::PCLPointField::FLOAT64 : pcl::PCLPointField::FLOAT32;
-  add ("x", coordinate, coordinate_size);
-  add ("y", coordinate, coordinate_size);
-  add ("z", coordinate, coordinate_size);
-  if (color)
-    add ("rgb", pcl::PCLPointField::FLOAT32, 4);
+  pcl_symmetry::apps::FileFrameBlob blob (offset);
+  const std::uint32_t rgb = color ? blob.addField ("rgb", pcl::PCLPointField::FLOAT32, 4) : 0;
+  std::uint32_t normal = 0;
   if (normals) {
-    add ("normal_x", pcl::PCLPointField::FLOAT32, 4);
-    add ("normal_y", pcl::PCLPointField::FLOAT32, 4);
-    add ("normal_z", pcl::PCLPointField::FLOAT32, 4);
+    normal = blob.addField ("normal_x", pcl::PCLPointField::FLOAT32, 4);
+    blob.addField ("normal_y", pcl::PCLPointField::FLOAT32, 4);
+    blob.addField ("normal_z", pcl::PCLPointField::FLOAT32, 4);
   }
-  add ("label", pcl::PCLPointField::UINT32, 4);
-  add ("new", pcl::PCLPointField::UINT8, 1);
-  blob.point_step = at;
-  blob.width = static_cast<std::uint32_t> (result.cloud->size ());
-  blob.height = 1;
-  blob.row_step = blob.point_step * blob.width;
-  blob.is_dense = result.cloud->is_dense;
-  blob.data.resize (static_cast<std::size_t> (blob.row_step));
+  const std::uint32_t label = blob.addField ("label", pcl::PCLPointField::UINT32, 4);
+  const std::uint32_t fresh = blob.addField ("new", pcl::PCLPointField::UINT8, 1);
+  blob.resize (result.cloud->size (), result.cloud->is_dense);
   for (std::size_t i = 0; i < result.cloud->size (); ++i) {
     const pcl::PointXYZRGBNormal& p = (*result.cloud)[i];
-    std::uint8_t* out = blob.data.data () + i * blob.point_step;
-    const float local[3] = {p.x, p.y, p.z};
-    for (int d = 0; d < 3; ++d) {
-      if (wide) {
-        const double value = offset[d] + static_cast<double> (local[d]);
-        std::memcpy (out + d * 8, &value, 8);
-      }
-      else
-        std::memcpy (out + d * 4, &local[d], 4);
-    }
-    std::uint32_t next = 3 * coordinate_size;
-    if (color) {
-      std::memcpy (out + next, &p.rgba, 4);
-      next += 4;
-    }
+    blob.setPosition (i, p.x, p.y, p.z);
+    if (color)
+      blob.setBytes (i, rgb, &p.rgba, 4);
     if (normals) {
-      std::memcpy (out + next, &p.normal_x, 4);
-      std::memcpy (out + next + 4, &p.normal_y, 4);
-      std::memcpy (out + next + 8, &p.normal_z, 4);
-      next += 12;
+      const float n[3] = {p.normal_x, p.normal_y, p.normal_z};
+      blob.setBytes (i, normal, n, 12);
     }
-    std::memcpy (out + next, &result.instance_ids[i], 4);
-    std::memcpy (out + next + 4, &result.is_new[i], 1);
+    blob.setBytes (i, label, &result.instance_ids[i], 4);
+    blob.setBytes (i, fresh, &result.is_new[i], 1);
   }
-  return blob;
+  return blob.blob ();
 }
 
 } // namespace
@@ -156,29 +122,10 @@ main (int argc, char** argv)
 
     pcl_symmetry::apps::StageTimer timer;
     const pcl_symmetry::Scan scan = pcl_symmetry::readScan (input);
-    pcl_symmetry::SymmetrySet symmetry = pcl_symmetry::apps::readSymmetryWithPoints (symmetry_path);
+    pcl_symmetry::SymmetrySet symmetry = pcl_symmetry::apps::readSymmetryForScan (symmetry_path, input, scan);
     if (symmetry.numInstances () == 0)
       throw pcl_symmetry::InputError (symmetry_path + ": no instances (nothing to reconstruct "
                                                       "from)");
-    const std::string problem = symmetry.validate (scan.cloud->size ());
-    if (!problem.empty ())
-      throw pcl_symmetry::InputError (symmetry_path + ": " + problem + " (for " + input +
-                                      " of " + std::to_string (scan.cloud->size ()) +
-                                      " points)");
-    if (symmetry.num_input_points != 0 && symmetry.num_input_points != scan.cloud->size ())
-      throw pcl_symmetry::InputError (
-          symmetry_path + ": num_input_points is " + std::to_string (symmetry.num_input_points) +
-          " but " + input + " has " + std::to_string (scan.cloud->size ()) + " points");
-    // The transforms in the scan's local frame (its own recentring).
-    if (symmetry.offset != scan.offset) {
-      for (auto& set : symmetry.instance_sets)
-        for (auto& instance : set.instances)
-          instance.transform = symmetry.toFileFrame (instance.transform);
-      symmetry.offset = scan.offset;
-      for (auto& set : symmetry.instance_sets)
-        for (auto& instance : set.instances)
-          instance.transform = symmetry.toLocalFrame (instance.transform);
-    }
     std::cout << "Input: " << input << " (" << symmetry.instance_sets.size ()
               << " instance sets, " << symmetry.numInstances () << " instances from "
               << symmetry_path << ")\nRead ";

@@ -4,6 +4,7 @@
   * given) symmetry: pcl_symmetry_compress, pcl_symmetry_reconstruct. */
 
 #include <pcl_symmetry/common/symmetry_set.h>
+#include <pcl_symmetry/io/scan.h>
 
 #include <string>
 
@@ -15,6 +16,12 @@ namespace apps {
   * \throws pcl_symmetry::InputError naming the file. */
 SymmetrySet
 readSymmetryWithPoints (const std::string& path);
+
+/** readSymmetryWithPoints (\a path), checked against \a scan (read from \a input): point
+  * indices inside the cloud, the point count, and the transforms moved into the scan's local
+  * frame (its own recentring offset). \throws pcl_symmetry::InputError naming both files. */
+SymmetrySet
+readSymmetryForScan (const std::string& path, const std::string& input, const Scan& scan);
 
 } // namespace apps
 } // namespace pcl_symmetry
