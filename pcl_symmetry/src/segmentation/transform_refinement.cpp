@@ -193,8 +193,9 @@ preferProperMotions (Context& context, const std::vector<std::vector<int>>& regi
       const double current = inlierShare (context, source, target, tree, context.relative (reference, m));
       double best_quick = -1.0;
       Eigen::Affine3f best_map = Eigen::Affine3f::Identity ();
+      const std::vector<int> seeds = subsample (context.instances[static_cast<std::size_t> (m)].seeds, kMaxSeeds);
       for (const int a : reference_seeds)
-        for (const int b : subsample (context.instances[static_cast<std::size_t> (m)].seeds, kMaxSeeds)) {
+        for (const int b : seeds) {
           Eigen::Affine3f map = Eigen::Affine3f::Identity ();
           map.linear () = consensus;
           map.translation () = points[static_cast<std::size_t> (b)] - consensus * points[static_cast<std::size_t> (a)];
