@@ -26,3 +26,11 @@ foreach(_app pcl_symmetry_compress pcl_symmetry_decompress pcl_symmetry_reconstr
     target_link_libraries(${_app} PRIVATE pcl_symmetry::filters)
   endif()
 endforeach()
+
+# The viewer's parts (apps/viewer/: the scene's layers, the camera, the overlays, the
+# session of picking and painting, the script commands) and the filters it paints with.
+if(TARGET pcl_symmetry_viewer AND TARGET pcl_visualization)
+  file(GLOB _viewer_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/viewer/*.cpp)
+  target_sources(pcl_symmetry_viewer PRIVATE ${_viewer_sources})
+  target_link_libraries(pcl_symmetry_viewer PRIVATE pcl_symmetry::filters)
+endif()

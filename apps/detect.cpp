@@ -7,7 +7,8 @@
   * reads INPUT (readScan: PCD, PLY, XYZ, OBJ, OFF, STL) or generates a demo scene, runs
   * SymmetryDetector and writes DIR/symmetry.json + DIR/labels.pcd (the detection output
   * contract), DIR/instances.ply (colour per instance) and DIR/residuals.ply (colour map of the
-  * matching residual). A demo also writes DIR/scan.pcd and its ground truth to DIR/truth/, so
+  * matching residual) and DIR/features.json (the keypoints and the feature graph, for the
+  * viewer; docs/features_json.md). A demo also writes DIR/scan.pcd and its ground truth to DIR/truth/, so
   * that `pcl_symmetry_evaluate DIR/truth DIR` scores the run, and prints those scores.
   *
   * Every output file is written to a staging folder inside DIR once detection has succeeded
@@ -19,11 +20,13 @@
 #include <pcl_symmetry/common/errors.h>
 #include <pcl_symmetry/detection/symmetry_detector.h>
 #include <pcl_symmetry/evaluation/evaluate_symmetry.h>
+#include <pcl_symmetry/graph/feature_graph.h>
 #include <pcl_symmetry/generation/generate_scene.h>
 #include <pcl_symmetry/io/atomic_file.h>
 #include <pcl_symmetry/io/detection_config.h>
 #include <pcl_symmetry/io/detection_output.h>
 #include <pcl_symmetry/io/detection_visuals.h>
+#include <pcl_symmetry/io/feature_graph_file.h>
 #include <pcl_symmetry/io/scan_io.h>
 
 #include <pcl/common/io.h>
@@ -58,7 +61,7 @@ std::vector<std::string>
 outputNames (bool demo)
 {
   std::vector<std::string> names = {"symmetry.json", "labels.pcd", "instances.ply",
-                                     "residuals.ply"};
+                                     "residuals.ply", "features.json"};
   if (demo)
     for (const char* name : {"scan.pcd", "truth/symmetry.json", "truth/labels.pcd"})
       names.emplace_back (name);
@@ -504,6 +507,12 @@ main (int argc, char** argv)
       pcl_symmetry::writeResidualsPly (staging.path ("residuals.ply"), points_local,
                                        result.symmetry, result.point_residuals,
                                        residualScale (result));
+      const pcl_symmetry::FeatureGraph empty_graph;
+      pcl_symmetry::writeFeaturesFile (
+          staging.path ("features.json"),
+          pcl_symmetry::makeFeatureGraphFile (result.keypoints,
+                                              result.graph ? *result.graph : empty_graph,
+                                              scan.offset));
       if (scene) {
         pcl_symmetry::writeDetectionOutput (staging.path ("truth"), points_local, scene->truth);
         pcl_symmetry::writeFileAtomically (staging.path ("scan.pcd"),
@@ -524,7 +533,8 @@ main (int argc, char** argv)
               << ": the instance sets and a label per point\n"
               << "  " << in_dir ("instances.ply") << ": a colour per instance\n"
               << "  " << in_dir ("residuals.ply") << ": the residual, 0 (blue) to "
-              << residualScale (result) << " m (red)\n";
+              << residualScale (result) << " m (red)\n"
+              << "  " << in_dir ("features.json") << ": the keypoints and the feature graph\n";
     if (scene) {
       std::cout << "  " << in_dir ("scan.pcd") << ", " << in_dir ("truth")
                 << ": the demo scan and its ground truth (" << scene->truth.instance_sets.size ()

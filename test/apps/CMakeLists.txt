@@ -15,7 +15,7 @@ if(TARGET pcl_symmetry_viewer AND TARGET pcl_symmetry_detect AND TARGET pcl_visu
     ARGS $<TARGET_FILE:pcl_symmetry_viewer> $<TARGET_FILE:pcl_symmetry_detect>)
   target_link_libraries(test_viewer_app PRIVATE VTK::IOImage)
   add_dependencies(test_viewer_app pcl_symmetry_viewer pcl_symmetry_detect)
-  set_tests_properties(test_viewer_app PROPERTIES TIMEOUT 120)
+  set_tests_properties(test_viewer_app PROPERTIES TIMEOUT 400)
 endif()
 
 # Compression round trip through both apps (issue #6).

@@ -245,9 +245,9 @@ TEST_F (DetectApp, DemoWritesTheResultTheScanAndTheTruth)
   ASSERT_EQ (demo.exit_code, 0) << demo.err << demo.out;
   EXPECT_TRUE (demo.err.empty ()) << demo.err; // not a terminal: no progress bar
   EXPECT_EQ (filesUnder (path ("out")),
-             (std::vector<std::string>{"instances.ply", "labels.pcd", "residuals.ply", "scan.pcd",
-                                       "symmetry.json", "truth/labels.pcd",
-                                       "truth/symmetry.json"}));
+             (std::vector<std::string>{"features.json", "instances.ply", "labels.pcd",
+                                       "residuals.ply", "scan.pcd", "symmetry.json",
+                                       "truth/labels.pcd", "truth/symmetry.json"}));
   // Every point of the scan is labelled, in the result and in the truth.
   const std::size_t points = pcdPoints (path ("out/scan.pcd"));
   EXPECT_GE (points, kDemoPoints * 9 / 10);
@@ -290,8 +290,8 @@ TEST_F (DetectApp, RunOnAFileKeepsItAndAgreesWithTheDemo)
   EXPECT_EQ (readBytes (path ("input/scan.pcd")), input_bytes);
   EXPECT_EQ (filesUnder (path ("input")), std::vector<std::string>{"scan.pcd"});
   EXPECT_EQ (filesUnder (path ("out_file")),
-             (std::vector<std::string>{"instances.ply", "labels.pcd", "residuals.ply",
-                                       "symmetry.json"}));
+             (std::vector<std::string>{"features.json", "instances.ply", "labels.pcd",
+                                       "residuals.ply", "symmetry.json"}));
   EXPECT_EQ (pcdPoints (path ("out_file/labels.pcd")), scene.cloud->size ());
 
   // instances.ply holds every point with the instance id of labels.pcd.

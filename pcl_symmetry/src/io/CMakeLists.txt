@@ -3,6 +3,7 @@ target_sources(pcl_symmetry PRIVATE
   detection_config.cpp
   detection_output.cpp
   detection_visuals.cpp
+  feature_graph_file.cpp
   symmetry_json.cpp
   text_document.cpp)
 # The point cloud and mesh readers, one file per format.
