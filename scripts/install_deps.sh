@@ -8,6 +8,8 @@ packages=(
   libpcl-dev libflann-dev libeigen3-dev libboost-graph-dev libvtk9-dev
   nlohmann-json3-dev libnanoflann-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth
+  # Clang and its sanitizer / libFuzzer runtimes: scripts/run_sanitized_tests.sh, run_fuzzers.sh
+  clang libclang-rt-14-dev
 )
 
 missing=()

@@ -595,6 +595,20 @@ private:
             " uncovered points in a file of " + std::to_string (bytes_.size ()) + " bytes)");
   }
 
+  /** \return the stored integer \a k of an int16 / int32 urshape as a double. The writer
+    * stores |k| <= 32767 (int16) or 2147483647 (int32): the most negative value of the type
+    * could not be written back (found by fuzz/fuzz_psym's round trip), so it is refused. */
+  template <typename Integer>
+  double
+  integerIndex (Integer k, const std::string& set) const
+  {
+    if (k == std::numeric_limits<Integer>::min ())
+      fail (section_ + ": " + set + ": stored index " + std::to_string (k) +
+            " is outside the format's range (|k| <= " +
+            std::to_string (std::numeric_limits<Integer>::max ()) + ")");
+    return static_cast<double> (k);
+  }
+
   /** Fails unless \a reader has \a count * \a size bytes left. */
   void
   need (const ByteReader& reader, std::uint64_t count, std::uint64_t size,
@@ -661,10 +675,10 @@ private:
             relative = reader.f64 ();
             break;
           case PsymEncoding::int16:
-            relative = urshape.step * static_cast<double> (static_cast<std::int16_t> (reader.u16 ()));
+            relative = urshape.step * integerIndex (static_cast<std::int16_t> (reader.u16 ()), set);
             break;
           case PsymEncoding::int32:
-            relative = urshape.step * static_cast<double> (static_cast<std::int32_t> (reader.u32 ()));
+            relative = urshape.step * integerIndex (static_cast<std::int32_t> (reader.u32 ()), set);
             break;
           }
           p[d] = urshape.origin[d] + relative;

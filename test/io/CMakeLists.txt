@@ -6,3 +6,7 @@ target_link_libraries(test_detection_config PRIVATE nlohmann_json::nlohmann_json
 pcl_symmetry_add_test(test_detection_visuals test_detection_visuals.cpp)
 add_subdirectory(readers)
 pcl_symmetry_add_test(test_feature_graph_file test_feature_graph_file.cpp)
+pcl_symmetry_add_test(test_fuzz_regressions test_fuzz_regressions.cpp)
+target_link_libraries(test_fuzz_regressions PRIVATE pcl_symmetry::filters)
+target_compile_definitions(test_fuzz_regressions PRIVATE
+  PCL_SYMMETRY_FUZZ_DIR="${PROJECT_SOURCE_DIR}/fuzz")

@@ -458,8 +458,10 @@ detectionConfigFromJson (const std::string& text, const std::string& source,
   try {
     root = Json::parse (text);
   }
-  catch (const Json::parse_error& e) {
-    // nlohmann's message carries the byte position; keep it, without its own prefix.
+  catch (const Json::exception& e) {
+    // parse_error, or out_of_range for a number too large for a double ("1e400", found by
+    // fuzz/fuzz_detection_config). nlohmann's message carries the byte position or the
+    // number; keep it, without its own prefix.
     const std::string what = e.what ();
     const auto colon = what.find (": ");
     const std::string detail = colon == std::string::npos ? what : what.substr (colon + 2);

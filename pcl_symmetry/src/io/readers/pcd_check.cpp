@@ -48,6 +48,22 @@ startsWith (std::string_view text, std::string_view prefix)
   return (text.substr (0, prefix.size ()) == prefix);
 }
 
+/** The header entry \a keyword is, by PCL's rule of matching entries by their prefix
+  * ("FIELDSX" and "COLUMNS" are FIELDS, "SIZES" is SIZE), or \a keyword itself when it is
+  * none of them. */
+std::string
+entryName (std::string_view keyword)
+{
+  if (startsWith (keyword, "COLUMNS"))
+    return ("FIELDS");
+  for (const char* entry :
+       {"VERSION", "FIELDS", "SIZE", "TYPE", "COUNT", "WIDTH", "HEIGHT", "VIEWPOINT", "POINTS",
+        "DATA"})
+    if (startsWith (keyword, entry))
+      return (entry);
+  return (std::string (keyword));
+}
+
 PcdHeader
 parseHeader (std::string_view head, std::uintmax_t file_size, const std::string& path)
 {
@@ -86,10 +102,14 @@ parseHeader (std::string_view head, std::uintmax_t file_size, const std::string&
     };
     if (startsWith (keyword, "VERSION"))
       continue;
-    // PCL acts on every entry as it comes (it allocates at each POINTS line): one of each.
-    const std::string key (keyword);
+    // PCL acts on every entry as it comes (it allocates at each POINTS line): one of each,
+    // however spelt, or a second FIELDS ("FIELDS" then "FIELDSX") would change the number of
+    // fields after SIZE, TYPE and COUNT were checked against the first (found by
+    // fuzz/fuzz_pcd: COUNT was then read past its end).
+    const std::string key = entryName (keyword);
     if (std::find (seen.begin (), seen.end (), key) != seen.end ())
-      fail (line_number, quoteToken (keyword) + " is given twice");
+      fail (line_number, quoteToken (keyword) + " is given twice" +
+                           (key == keyword ? std::string () : " (as " + key + ")"));
     seen.push_back (key);
     if (startsWith (keyword, "FIELDS") || startsWith (keyword, "COLUMNS"))
     {

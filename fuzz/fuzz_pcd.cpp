@@ -1,0 +1,28 @@
+/* libFuzzer harness: readScan () on a .pcd file: our header and ASCII body checks
+ * (checkPcdFile), which must stop every file PCL's reader would crash on, then PCL's
+ * reader and our field conversion (rawScanFromCloud2). PCL reads files only, so each input is
+ * written to a scratch file first. Seeds: fuzz/corpus/pcd/. */
+
+#include "fuzz_support.h"
+
+#include <pcl_symmetry/io/scan_io.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+extern "C" int
+LLVMFuzzerTestOneInput (const std::uint8_t* data, std::size_t size)
+{
+  static const pcl_symmetry::fuzz::ScratchFile file ("fuzz.pcd");
+  const std::string& path = file.write (data, size);
+  try
+  {
+    pcl_symmetry::fuzz::checkScan (pcl_symmetry::readScan (path));
+  }
+  catch (const pcl_symmetry::InputError& e)
+  {
+    pcl_symmetry::fuzz::checkInputError (e, path);
+  }
+  return (0);
+}
