@@ -52,9 +52,9 @@ binaryPcdSize (const pcl::PointCloud<PointT>& cloud)
 
 template <typename PointT>
 int
-compressAs (const pcl_symmetry::Scan& scan, const pcl_symmetry::SymmetrySet& symmetry,
-            const std::string& output, double tolerance, pcl_symmetry::UrshapeMode mode,
-            pcl_symmetry::PsymEncoding encoding)
+compressAs (const std::string& input, const pcl_symmetry::Scan& scan,
+            const pcl_symmetry::SymmetrySet& symmetry, const std::string& output,
+            double tolerance, pcl_symmetry::UrshapeMode mode, pcl_symmetry::PsymEncoding encoding)
 {
   typename pcl::PointCloud<PointT>::Ptr cloud (new pcl::PointCloud<PointT>);
   pcl::copyPointCloud (*scan.cloud, *cloud);
@@ -67,9 +67,13 @@ compressAs (const pcl_symmetry::Scan& scan, const pcl_symmetry::SymmetrySet& sym
   compressor.setUrshapeMode (mode);
   compressor.setEncoding (encoding);
   compressor.setStoreColor (scan.has_color);
+  pcl_symmetry::apps::LibraryLog log;
   const pcl_symmetry::CompressionResult result = compressor.compress ();
+  const std::string messages = log.release ();
   if (!result.success)
-    throw std::runtime_error (output + ": compression failed (see the message above)");
+    throw pcl_symmetry::InputError (input + ": cannot compress: " +
+                                    pcl_symmetry::apps::LibraryLog::reason (messages));
+  std::cerr << messages;
   std::size_t num_instances = result.data.instances.size ();
   std::map<std::string, std::size_t> encodings;
   for (const auto& urshape : result.data.urshapes)
@@ -140,7 +144,7 @@ main (int argc, char** argv)
   cli.add_option ("-t,--tolerance", tolerance,
                   "Urshape sample spacing in metres (voxel edge; quantisation step is a quarter "
                   "of it); default: the median spacing of the covered points")
-      ->check (CLI::PositiveNumber);
+      ->check (pcl_symmetry::apps::finitePositive ());
   cli.add_option ("--urshape", mode_name,
                   "merged: all instances merged on the tolerance grid (default); first: the "
                   "first instance's points")
@@ -157,6 +161,7 @@ main (int argc, char** argv)
 
     pcl_symmetry::apps::StageTimer timer;
     const pcl_symmetry::Scan scan = pcl_symmetry::readScan (input);
+    pcl_symmetry::apps::checkScanExtent (scan, input);
     pcl_symmetry::SymmetrySet symmetry = pcl_symmetry::apps::readSymmetryForScan (symmetry_path, input, scan);
     std::cout << "Input: " << input << " (" << symmetry.instance_sets.size ()
               << " instance sets, " << symmetry.numInstances () << " instances from "
@@ -173,7 +178,8 @@ main (int argc, char** argv)
         {"float64", pcl_symmetry::PsymEncoding::float64}};
     const pcl_symmetry::PsymEncoding encoding = encodings.at (encoding_name);
     if (scan.has_color)
-      return compressAs<pcl::PointXYZRGB> (scan, symmetry, output, tolerance, mode, encoding);
-    return compressAs<pcl::PointXYZ> (scan, symmetry, output, tolerance, mode, encoding);
+      return compressAs<pcl::PointXYZRGB> (input, scan, symmetry, output, tolerance, mode,
+                                           encoding);
+    return compressAs<pcl::PointXYZ> (input, scan, symmetry, output, tolerance, mode, encoding);
   });
 }

@@ -77,19 +77,20 @@ main (int argc, char** argv)
               << " uncovered points" << (data.has_color ? ", with colour" : "") << ")\nRead ";
     timer.done (data.numUncovered ());
 
+    pcl_symmetry::apps::LibraryLog log;
     const pcl_symmetry::DecompressionResult<pcl::PointXYZRGBL> restored =
         pcl_symmetry::SymmetryCompressor<pcl::PointXYZRGBL>::decompress (data);
+    const std::string messages = log.release ();
     if (!restored.success)
-      throw pcl_symmetry::InputError (input + ": inconsistent content (see the message above)");
+      throw pcl_symmetry::InputError (input + ": inconsistent content: " +
+                                      pcl_symmetry::apps::LibraryLog::reason (messages));
+    std::cerr << messages;
     std::cout << "Decompressed: " << restored.num_uncovered << " uncovered + "
               << restored.cloud->size () - restored.num_uncovered << " restored points ";
     timer.done (restored.cloud->size ());
 
     const pcl::PCLPointCloud2 blob = toBlob (restored, data.has_color);
-    pcl_symmetry::writeFileAtomically (output, [&] (const std::string& temporary) {
-      pcl::PCDWriter writer;
-      return writer.writeBinary (temporary, blob) == 0;
-    });
+    pcl_symmetry::apps::writeBinaryPcd (output, blob);
     if (!symmetry_output.empty ())
       pcl_symmetry::writeSymmetryFile (symmetry_output, restored.symmetry, true);
     std::cout << "Wrote " << output << (symmetry_output.empty () ? "" : " and " + symmetry_output)

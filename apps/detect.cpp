@@ -8,12 +8,15 @@
   * SymmetryDetector and writes DIR/symmetry.json + DIR/labels.pcd (the detection output
   * contract), DIR/instances.ply (colour per instance) and DIR/residuals.ply (colour map of the
   * matching residual) and DIR/features.json (the keypoints and the feature graph, for the
-  * viewer; docs/features_json.md). A demo also writes DIR/scan.pcd and its ground truth to DIR/truth/, so
-  * that `pcl_symmetry_evaluate DIR/truth DIR` scores the run, and prints those scores.
+  * viewer; docs/features_json.md). A demo also writes DIR/scan.pcd and its ground truth to
+  * DIR/truth/, so that `pcl_symmetry_evaluate DIR/truth DIR` scores the run, and prints those
+  * scores. --view then opens pcl_symmetry_viewer on the result.
   *
   * Every output file is written to a staging folder inside DIR once detection has succeeded
-  * and moved into DIR when all are complete: a failure leaves no partial result, and a DIR
-  * the run created is removed again. */
+  * and committed into DIR when all are complete (commitStagedOutputs: one rename is the commit
+  * point), so DIR holds the complete previous result or the complete new one, also when the
+  * run is killed: a failure leaves no partial result, and a DIR the run created is removed
+  * again. */
 
 #include "common/app_main.h"
 
@@ -27,16 +30,20 @@
 #include <pcl_symmetry/io/detection_output.h>
 #include <pcl_symmetry/io/detection_visuals.h>
 #include <pcl_symmetry/io/feature_graph_file.h>
+#include <pcl_symmetry/io/output_commit.h>
 #include <pcl_symmetry/io/scan_io.h>
 
 #include <pcl/common/io.h>
 #include <pcl/io/pcd_io.h>
 
+#include <fcntl.h>
 #include <omp.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -66,6 +73,31 @@ outputNames (bool demo)
     for (const char* name : {"scan.pcd", "truth/symmetry.json", "truth/labels.pcd"})
       names.emplace_back (name);
   return names;
+}
+
+/** Replaces this process by pcl_symmetry_viewer (the binary next to this one) on \a scan and
+  * \a symmetry. \throws pcl_symmetry::OutputError when it cannot be started (the result is
+  * written all the same). */
+void
+openViewer (const std::string& scan, const std::string& symmetry)
+{
+  std::error_code error;
+  const fs::path self = fs::read_symlink ("/proc/self/exe", error);
+  const fs::path viewer = self.parent_path () / "pcl_symmetry_viewer";
+  if (error || ::access (viewer.c_str (), X_OK) != 0)
+    throw pcl_symmetry::OutputError ("--view: " + viewer.string () +
+                                     " is missing (the result is written; build the viewer, or "
+                                     "open the result with it by hand)");
+  std::cout << "Opening " << viewer.string () << " " << scan << " --symmetry " << symmetry
+            << std::endl;
+  std::vector<std::string> arguments = {viewer.string (), scan, "--symmetry", symmetry};
+  std::vector<char*> argv;
+  for (auto& argument : arguments)
+    argv.push_back (argument.data ());
+  argv.push_back (nullptr);
+  ::execv (viewer.c_str (), argv.data ());
+  throw pcl_symmetry::OutputError ("--view: cannot start " + viewer.string () + " (" +
+                                   std::strerror (errno) + ")");
 }
 
 /** A one-line progress bar on stderr, drawn only when stderr is a terminal. */
@@ -126,44 +158,6 @@ private:
   std::size_t drawn_ = 0;
 };
 
-/** Checks, before any work, that \a dir can become the output directory, without creating
-  * anything. \return the topmost directory the run will have to create (empty when \a dir
-  * exists): what to remove when writing fails.
-  * \throws pcl_symmetry::OutputError naming \a dir. */
-fs::path
-checkOutputDirectory (const std::string& dir)
-{
-  using pcl_symmetry::OutputError;
-  if (dir.empty ())
-    throw OutputError ("(empty output directory): no directory given");
-  std::error_code error;
-  const fs::file_status status = fs::status (dir, error);
-  if (fs::exists (status)) {
-    if (!fs::is_directory (status))
-      throw OutputError (dir + ": exists and is not a directory");
-    if (::access (dir.c_str (), W_OK | X_OK) != 0)
-      throw OutputError (dir + ": output directory is not writable (" +
-                         std::strerror (errno) + ")");
-    return {};
-  }
-  // The nearest existing ancestor must be a writable directory.
-  fs::path missing = fs::absolute (dir).lexically_normal ();
-  if (!missing.has_filename ())
-    missing = missing.parent_path ();
-  fs::path parent = missing.parent_path ();
-  while (!fs::exists (parent, error) && parent.has_relative_path ()) {
-    missing = parent;
-    parent = parent.parent_path ();
-  }
-  if (!fs::is_directory (parent, error))
-    throw OutputError (dir + ": cannot create the output directory (" + parent.string () +
-                       " is not a directory)");
-  if (::access (parent.c_str (), W_OK | X_OK) != 0)
-    throw OutputError (dir + ": cannot create the output directory (" + parent.string () +
-                       ": " + std::strerror (errno) + ")");
-  return missing;
-}
-
 /** \throws pcl_symmetry::OutputError when something is in the way of an output file \a names
   * (relative paths) in \a dir: a directory of that name, or a file where its folder goes. */
 void
@@ -202,13 +196,24 @@ public:
         throw pcl_symmetry::OutputError (dir_ + ": cannot create a folder in it (" +
                                          std::strerror (errno) + ")");
       staging_ = buffer.data ();
+      // Held while this run is alive: a later run removes the staging folders of killed runs
+      // (their lock is free) and leaves those of running ones alone.
+      lock_ = ::open (staging_.c_str (), O_RDONLY | O_DIRECTORY);
+      if (lock_ >= 0)
+        ::flock (lock_, LOCK_EX | LOCK_NB);
+      removeStaleStagingFolders ();
     }
     catch (...) {
       discard ();
       throw;
     }
   }
-  ~OutputStaging () { discard (); }
+  ~OutputStaging ()
+  {
+    discard ();
+    if (lock_ >= 0)
+      ::close (lock_);
+  }
   OutputStaging (const OutputStaging&) = delete;
   OutputStaging&
   operator= (const OutputStaging&) = delete;
@@ -236,25 +241,17 @@ public:
     }
   }
 
-  /** Move every staged file into DIR (replacing older ones), then remove the staging folder.
-    * \throws pcl_symmetry::OutputError naming the file that cannot be moved. */
+  /** Replace the result in DIR by the staged files, all together (commitStagedOutputs: one
+    * rename is the commit point; a reader finishes a commit this process did not live to
+    * finish). \throws pcl_symmetry::OutputError naming the file that cannot be moved. */
   void
   commit (const std::vector<std::string>& names)
   {
     // A folder in the way is the one failure a rename in the same directory can meet: check
     // for it (again) before moving anything.
     checkOutputTargets (dir_, names);
-    for (const std::string& name : names) {
-      const fs::path target = fs::path (dir_) / name;
-      std::error_code error;
-      fs::create_directories (target.parent_path (), error);
-      if (std::rename (path (name).c_str (), target.c_str ()) != 0)
-        throw pcl_symmetry::OutputError (target.string () + ": cannot move into place (" +
-                                         std::strerror (errno) + ")");
-    }
+    pcl_symmetry::commitStagedOutputs (dir_, staging_.string ());
     committed_ = true;
-    std::error_code error;
-    fs::remove_all (staging_, error);
   }
 
 private:
@@ -266,6 +263,30 @@ private:
          at = message.find (staging))
       message.replace (at, staging.size (), dir_);
     return message;
+  }
+
+  /** Removes the staging folders that killed runs left in DIR: those whose lock nobody holds
+    * and that are older than a minute (a run that has just created its folder may not hold the
+    * lock yet). */
+  void
+  removeStaleStagingFolders () const
+  {
+    std::error_code error;
+    for (fs::directory_iterator it (dir_, error), end; !error && it != end; it.increment (error)) {
+      const std::string name = it->path ().filename ().string ();
+      if (name.rfind (".pcl_symmetry_detect-", 0) != 0 || it->path () == staging_ ||
+          !it->is_directory (error))
+        continue;
+      const auto age = fs::file_time_type::clock::now () - fs::last_write_time (it->path (), error);
+      if (error || age < std::chrono::minutes (1))
+        continue;
+      const int fd = ::open (it->path ().c_str (), O_RDONLY | O_DIRECTORY);
+      if (fd < 0)
+        continue;
+      if (::flock (fd, LOCK_EX | LOCK_NB) == 0)
+        fs::remove_all (it->path (), error);
+      ::close (fd);
+    }
   }
 
   void
@@ -283,6 +304,7 @@ private:
   std::string dir_;
   fs::path created_root_;
   fs::path staging_;
+  int lock_ = -1;
   bool committed_ = false;
 };
 
@@ -387,6 +409,7 @@ main (int argc, char** argv)
   std::uint32_t seed = 1;
   int threads = 0;
   bool print_config = false;
+  bool view = false;
   std::size_t points = pcl_symmetry::GenerateOptions ().num_points;
 
   std::string kinds;
@@ -412,7 +435,11 @@ main (int argc, char** argv)
           ->check (CLI::IsMember (pcl_symmetry::sceneKinds ()));
   cli.add_option ("--points", points, "Points of the --demo scene (default: " +
                                           std::to_string (points) + ")")
+      ->check (pcl_symmetry::apps::wholeNumber ())
       ->needs (demo_option);
+  cli.add_flag ("--view", view,
+                "Open pcl_symmetry_viewer (installed next to this app) on the result when it is "
+                "written");
   input_option->excludes (demo_option);
   cli.footer ("A --config file is a JSON object of parameters, nested by stage or with dotted "
               "keys, e.g. {\"matching\": {\"epsilon\": 0.8}, \"growing.method\": \"grid\"}; "
@@ -441,7 +468,7 @@ main (int argc, char** argv)
       pcl_symmetry::apps::applyThreads (parameters.threads);
 
     // Fail on an unusable output directory before the work, without creating anything yet.
-    const fs::path created_root = checkOutputDirectory (output);
+    const fs::path created_root = pcl_symmetry::apps::checkOutputDirectory (output);
     const std::vector<std::string> names = outputNames (!demo.empty ());
     checkOutputTargets (output, names);
 
@@ -458,8 +485,8 @@ main (int argc, char** argv)
         scene = pcl_symmetry::generateScene (demo, options);
       }
       catch (const pcl_symmetry::ParameterError& e) {
-        throw pcl_symmetry::ParameterError ("--demo " + demo + " --points " +
-                                            std::to_string (points) + ": " + e.what ());
+        throw pcl_symmetry::apps::UsageError ("--demo " + demo + " --points " +
+                                              std::to_string (points) + ": " + e.what ());
       }
       scan = sceneToScan (*scene);
       std::cout << "Input: demo scene " << demo << " (seed " << options.seed << ", " << points
@@ -545,6 +572,8 @@ main (int argc, char** argv)
                 << "):\n"
                 << pcl_symmetry::toJson (scores) << std::endl;
     }
+    if (view)
+      openViewer (scene ? in_dir ("scan.pcd") : input, in_dir ("symmetry.json"));
     return 0;
   });
 }

@@ -9,12 +9,30 @@
 
 #include "common/app_main.h"
 
+#include <pcl_symmetry/common/errors.h>
 #include <pcl_symmetry/generation/generate_scene.h>
 #include <pcl_symmetry/io/atomic_file.h>
 
 #include <cstdint>
+#include <filesystem>
 #include <iostream>
 #include <string>
+#include <system_error>
+
+namespace {
+
+/** The command line option behind a generator's ParameterError \a message, with its value. */
+std::string
+optionOf (const std::string& message, const std::string& kind, std::size_t points, double noise)
+{
+  if (message.find ("num_points") != std::string::npos)
+    return "--points " + std::to_string (points);
+  if (message.find ("noise") != std::string::npos)
+    return "--noise " + std::to_string (noise);
+  return kind;
+}
+
+} // namespace
 
 int
 main (int argc, char** argv)
@@ -41,7 +59,8 @@ main (int argc, char** argv)
       "--noise", noise,
       "Noise; facade: range std in metres (default 0.003); relief, none: height std as a "
       "fraction of the glyph amplitude (default 0); parts: point std in metres (default 0)");
-  cli.add_option ("--points", points, "Number of points wanted (default 200000)");
+  cli.add_option ("--points", points, "Number of points wanted (default 200000)")
+      ->check (pcl_symmetry::apps::wholeNumber ());
   cli.add_flag ("--normals", normals, "Write scan.pcd with the true normals (PointNormal)");
   pcl_symmetry::apps::addThreadsOption (cli, threads);
 
@@ -53,17 +72,33 @@ main (int argc, char** argv)
     if (noise_option->count () > 0)
       options.noise = noise;
 
-    // Fail on an unusable output directory before the work, not after it.
-    pcl_symmetry::prepareOutputDirectory (output);
+    // Fail on an unusable output directory before the work, not after it, without creating
+    // anything yet: a run that fails leaves no directory behind.
+    const std::filesystem::path created = pcl_symmetry::apps::checkOutputDirectory (output);
     std::cout << "Generating a " << kind << " scene (seed " << seed << ", " << points
               << " points wanted)" << std::endl;
     pcl_symmetry::apps::StageTimer timer;
-    const pcl_symmetry::GeneratedScene scene = pcl_symmetry::generateScene (kind, options);
+    pcl_symmetry::GeneratedScene scene;
+    try {
+      scene = pcl_symmetry::generateScene (kind, options);
+    }
+    catch (const pcl_symmetry::ParameterError& e) {
+      throw pcl_symmetry::apps::UsageError (optionOf (e.what (), kind, points, noise) + ": " +
+                                            e.what ());
+    }
     timer.done (scene.cloud->size ());
 
     std::cout << "Writing " << output << std::endl;
-    const pcl_symmetry::GeneratedFiles files =
-        pcl_symmetry::writeGeneratedScene (output, scene, normals);
+    pcl_symmetry::GeneratedFiles files;
+    try {
+      files = pcl_symmetry::writeGeneratedScene (output, scene, normals);
+    }
+    catch (...) {
+      std::error_code error;
+      if (!created.empty ())
+        std::filesystem::remove_all (created, error);
+      throw;
+    }
     timer.done (scene.cloud->size ());
 
     std::cout << "Wrote " << files.scan << " (" << scene.cloud->size () << " points, "

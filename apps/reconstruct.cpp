@@ -101,7 +101,7 @@ main (int argc, char** argv)
                   "Target spacing of the resampled urshape in metres (superres, fill); default: "
                   "the median spacing of the instance points (superres: of the best-sampled "
                   "instance)")
-      ->check (CLI::PositiveNumber);
+      ->check (pcl_symmetry::apps::finitePositive ());
   cli.add_option ("--output-symmetry", symmetry_output,
                   "Also write the output's symmetry set (symmetry.json with \"points\")");
   cli.add_flag ("--keep-outliers", keep_outliers,
@@ -122,6 +122,7 @@ main (int argc, char** argv)
 
     pcl_symmetry::apps::StageTimer timer;
     const pcl_symmetry::Scan scan = pcl_symmetry::readScan (input);
+    pcl_symmetry::apps::checkScanExtent (scan, input);
     pcl_symmetry::SymmetrySet symmetry = pcl_symmetry::apps::readSymmetryForScan (symmetry_path, input, scan);
     if (symmetry.numInstances () == 0)
       throw pcl_symmetry::InputError (symmetry_path + ": no instances (nothing to reconstruct "
@@ -142,10 +143,14 @@ main (int argc, char** argv)
     if (spacing > 0.0)
       reconstruction.setSpacing (spacing);
     reconstruction.setKeepOutliers (keep_outliers);
+    pcl_symmetry::apps::LibraryLog log;
     const pcl_symmetry::ReconstructionResult<pcl::PointXYZRGBNormal> result =
         reconstruction.reconstruct ();
+    const std::string messages = log.release ();
     if (!result.success)
-      throw pcl_symmetry::InputError (input + ": reconstruction failed (see the message above)");
+      throw pcl_symmetry::InputError (input + ": cannot reconstruct: " +
+                                      pcl_symmetry::apps::LibraryLog::reason (messages));
+    std::cerr << messages;
     std::printf ("Reconstructed (%s): %zu untouched points, %zu instance points in, %zu out "
                  "(%zu new), %zu outliers %s; spacing %.6g m (input %.6g m), support radius "
                  "%.6g m, MLS radius %.6g m ",
@@ -157,11 +162,9 @@ main (int argc, char** argv)
     std::fflush (stdout);
     timer.done (result.cloud->size ());
 
-    const pcl::PCLPointCloud2 blob = toBlob (result, scan.offset, scan.has_color, scan.has_normals);
-    pcl_symmetry::writeFileAtomically (output, [&] (const std::string& temporary) {
-      pcl::PCDWriter writer;
-      return writer.writeBinary (temporary, blob) == 0;
-    });
+    const pcl::PCLPointCloud2 blob =
+        toBlob (result, scan.offset, scan.has_color, scan.has_normals);
+    pcl_symmetry::apps::writeBinaryPcd (output, blob);
     if (!symmetry_output.empty ())
       pcl_symmetry::writeSymmetryFile (symmetry_output, result.symmetry, true);
     std::cout << "Wrote " << output << (symmetry_output.empty () ? "" : " and " + symmetry_output)

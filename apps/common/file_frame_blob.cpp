@@ -1,5 +1,11 @@
 #include "file_frame_blob.h"
 
+#include <pcl_symmetry/io/atomic_file.h>
+
+#include <pcl/io/pcd_io.h>
+
+#include <fstream>
+
 namespace pcl_symmetry {
 namespace apps {
 
@@ -48,6 +54,20 @@ FileFrameBlob::setPosition (std::size_t i, float x, float y, float z)
     else
       setBytes (i, static_cast<std::uint32_t> (4 * d), &local[d], 4);
   }
+}
+
+void
+writeBinaryPcd (const std::string& path, const pcl::PCLPointCloud2& blob)
+{
+  writeFileAtomically (path, [&] (const std::string& temporary) {
+    pcl::PCDWriter writer;
+    if (!blob.data.empty ())
+      return writer.writeBinary (temporary, blob) == 0;
+    std::ofstream file (temporary, std::ios::binary);
+    file << writer.generateHeaderBinary (blob, Eigen::Vector4f::Zero (),
+                                         Eigen::Quaternionf::Identity ());
+    return static_cast<bool> (file.flush ());
+  });
 }
 
 } // namespace apps

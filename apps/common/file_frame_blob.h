@@ -12,6 +12,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <string>
 
 namespace pcl_symmetry {
 namespace apps {
@@ -54,6 +55,12 @@ private:
   pcl::PCLPointCloud2 blob_;
   std::uint32_t point_step_ = 0;
 };
+
+/** Write \a blob to \a path as a binary PCD, atomically (writeFileAtomically); a cloud of no
+  * points gets a header-only file (PCL's writer complains about those on stderr).
+  * \throws pcl_symmetry::OutputError naming \a path. */
+void
+writeBinaryPcd (const std::string& path, const pcl::PCLPointCloud2& blob);
 
 } // namespace apps
 } // namespace pcl_symmetry

@@ -23,5 +23,14 @@ readSymmetryWithPoints (const std::string& path);
 SymmetrySet
 readSymmetryForScan (const std::string& path, const std::string& input, const Scan& scan);
 
+/** Coordinates beyond this extent (file units, after recentring) overflow the float arithmetic
+  * of the filters (squared distances reach float's 3.4e38 at 1.8e19). */
+constexpr double kMaxScanExtent = 1e15;
+
+/** \throws pcl_symmetry::InputError naming \a input when the finite points of \a scan span
+  * more than kMaxScanExtent (coordinates around 1e30 that recentring cannot bring down). */
+void
+checkScanExtent (const Scan& scan, const std::string& input);
+
 } // namespace apps
 } // namespace pcl_symmetry

@@ -35,3 +35,41 @@ if(TARGET pcl_symmetry_reconstruct)
   add_dependencies(test_reconstruct_app pcl_symmetry_reconstruct)
   set_tests_properties(test_reconstruct_app PROPERTIES TIMEOUT 300)
 endif()
+
+# Issue #8: the same input, seed and parameters give the same outputs at --threads 1 and 2
+# and from run to run.
+if(TARGET pcl_symmetry_detect AND TARGET pcl_symmetry_generate)
+  pcl_symmetry_add_test(test_determinism test_determinism.cpp
+    ARGS $<TARGET_FILE:pcl_symmetry_detect> $<TARGET_FILE:pcl_symmetry_generate>)
+  target_link_libraries(test_determinism PRIVATE nlohmann_json::nlohmann_json)
+  add_dependencies(test_determinism pcl_symmetry_detect pcl_symmetry_generate)
+  set_tests_properties(test_determinism PROPERTIES TIMEOUT 300)
+endif()
+
+# Issue #8: outputs are never half-written. Kills the apps (SIGKILL at timed moments and, under
+# ptrace, at each rename) and checks the output folder holds the previous or the new result.
+if(TARGET pcl_symmetry_detect AND TARGET pcl_symmetry_compress)
+  pcl_symmetry_add_test(test_kill_safety test_kill_safety.cpp
+    ARGS $<TARGET_FILE:pcl_symmetry_detect> $<TARGET_FILE:pcl_symmetry_compress>)
+  target_link_libraries(test_kill_safety PRIVATE nlohmann_json::nlohmann_json)
+  add_dependencies(test_kill_safety pcl_symmetry_detect pcl_symmetry_compress)
+  set_tests_properties(test_kill_safety PROPERTIES TIMEOUT 300)
+endif()
+
+# Issue #8's bad-input table (docs/bad_input.md): every app on every bad input, one test a row.
+if(TARGET pcl_symmetry_detect AND TARGET pcl_symmetry_compress AND TARGET pcl_symmetry_decompress
+   AND TARGET pcl_symmetry_reconstruct AND TARGET pcl_symmetry_evaluate
+   AND TARGET pcl_symmetry_generate)
+  set(_bad_input_apps $<TARGET_FILE:pcl_symmetry_detect> $<TARGET_FILE:pcl_symmetry_compress>
+    $<TARGET_FILE:pcl_symmetry_decompress> $<TARGET_FILE:pcl_symmetry_reconstruct>
+    $<TARGET_FILE:pcl_symmetry_evaluate> $<TARGET_FILE:pcl_symmetry_generate>)
+  set(_bad_input_deps pcl_symmetry_detect pcl_symmetry_compress pcl_symmetry_decompress
+    pcl_symmetry_reconstruct pcl_symmetry_evaluate pcl_symmetry_generate)
+  if(TARGET pcl_symmetry_viewer AND TARGET pcl_visualization)
+    list(APPEND _bad_input_apps $<TARGET_FILE:pcl_symmetry_viewer>)
+    list(APPEND _bad_input_deps pcl_symmetry_viewer)
+  endif()
+  pcl_symmetry_add_test(test_bad_input test_bad_input.cpp ARGS ${_bad_input_apps})
+  add_dependencies(test_bad_input ${_bad_input_deps})
+  set_tests_properties(test_bad_input PROPERTIES TIMEOUT 600)
+endif()

@@ -432,8 +432,8 @@ TEST_F (ViewerApp, ResultOfAnotherCloudIsAOneLineError)
                                     shellQuoted (result ()) + " --screenshot " +
                                     shellQuoted (path ("out.png")));
   expectError (fewer, 1,
-               {result ("symmetry.json") + ": ", "outside the cloud of 1000 points",
-                path ("small.pcd")});
+               {result ("symmetry.json") + ": num_input_points is ",
+                path ("small.pcd") + " has 1000 points"});
   EXPECT_FALSE (fs::exists (path ("out.png")));
 
   // As many points, elsewhere.

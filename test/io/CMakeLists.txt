@@ -10,3 +10,6 @@ pcl_symmetry_add_test(test_fuzz_regressions test_fuzz_regressions.cpp)
 target_link_libraries(test_fuzz_regressions PRIVATE pcl_symmetry::filters)
 target_compile_definitions(test_fuzz_regressions PRIVATE
   PCL_SYMMETRY_FUZZ_DIR="${PROJECT_SOURCE_DIR}/fuzz")
+# Issue #8's bad-input table (docs/bad_input.md), the library entry points.
+pcl_symmetry_add_test(test_bad_input_library test_bad_input_library.cpp)
+target_link_libraries(test_bad_input_library PRIVATE pcl_symmetry::filters)

@@ -23,6 +23,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #ifdef _OPENMP
@@ -36,6 +37,10 @@ namespace {
 using Cloud = pcl::PointCloud<pcl::PointXYZ>;
 using Normals = pcl::PointCloud<pcl::Normal>;
 using Clock = std::chrono::steady_clock;
+
+/** Largest extent (file units, local frame) of the finite points detect () accepts: float
+  * squared distances overflow at 1.8e19. */
+constexpr double kMaxExtent = 1e15;
 
 double
 millisecondsSince (Clock::time_point start)
@@ -129,6 +134,20 @@ SymmetryDetector::detect (const Scan& scan) const
                       " finite points; symmetry detection needs at least 3");
   result.resolved.input_normals = input_normals;
 
+  // Float arithmetic (kd-trees, squared distances) overflows on coordinates that recentring
+  // could not bring down (around 1e30): refuse them instead of failing somewhere inside.
+  Eigen::Vector4f lo, hi;
+  pcl::getMinMax3D (*cloud, lo, hi);
+  const double extent = (hi.head<3> ().cast<double> () - lo.head<3> ().cast<double> ()).norm ();
+  if (!(extent <= kMaxExtent)) {
+    char text[160];
+    std::snprintf (text, sizeof (text),
+                   ": coordinates too large: the points span %.3g (file units), more than the "
+                   "%.0e that float arithmetic handles",
+                   extent, kMaxExtent);
+    throw InputError ((scan.path.empty () ? std::string ("input") : scan.path) + text);
+  }
+
   SymmetrySet& symmetry = result.symmetry;
   symmetry.offset = scan.offset;
   symmetry.num_input_points = scan.cloud->size ();
@@ -158,21 +177,29 @@ SymmetryDetector::detect (const Scan& scan) const
   if (p.keypoints.smallest_scale > 0.0)
     detector.setSmallestScale (p.keypoints.smallest_scale);
   else {
-    Eigen::Vector4f lo, hi;
-    pcl::getMinMax3D (*cloud, lo, hi);
     const double eps1 = std::max (p.keypoints.spacing_factor * result.resolved.spacing,
-                                  p.keypoints.extent_factor * static_cast<double> ((hi - lo).head<3> ().norm ()));
+                                  p.keypoints.extent_factor * extent);
     if (eps1 > 0.0)
       detector.setSmallestScale (eps1);
   }
   detector.setNumberOfScales (p.keypoints.number_of_scales);
   detector.setMinMeasure (static_cast<float> (p.keypoints.min_measure));
   detector.setNumberOfThreads (threads);
-  detector.compute (result.keypoints);
+  // All points in one place, or no point with a normal (duplicates, a line): no feature can
+  // exist, which is an empty result, not a failure to report.
+  const bool any_normal = std::any_of (normals->begin (), normals->end (), [] (const pcl::Normal& n) {
+    return std::isfinite (n.normal_x) && std::isfinite (n.normal_y) && std::isfinite (n.normal_z);
+  });
+  if (extent > 0.0 && any_normal)
+    detector.compute (result.keypoints);
+  else
+    PCL_DEBUG ("[pcl_symmetry::SymmetryDetector::detect] %s: no keypoints possible (%s)\n",
+               scan.path.c_str (), extent > 0.0 ? "no point has a normal" : "all points coincide");
   result.resolved.keypoint_scales = detector.getScales ();
   std::vector<int> keypoint_points;  // keypoint -> index into cloud
-  for (const int i : detector.getKeypointsIndices ()->indices)
-    keypoint_points.push_back (i);
+  if (const auto indices = detector.getKeypointsIndices ())  // null when not computed
+    for (const int i : indices->indices)
+      keypoint_points.push_back (i);
   for (const int i : keypoint_points)
     result.keypoint_indices.push_back (to_scan[static_cast<std::size_t> (i)]);
   result.timings_ms.emplace_back ("keypoints", millisecondsSince (start));

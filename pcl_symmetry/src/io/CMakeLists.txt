@@ -4,6 +4,7 @@ target_sources(pcl_symmetry PRIVATE
   detection_output.cpp
   detection_visuals.cpp
   feature_graph_file.cpp
+  output_commit.cpp
   symmetry_json.cpp
   text_document.cpp)
 # The point cloud and mesh readers, one file per format.

@@ -1,14 +1,19 @@
 #include <pcl_symmetry/common/errors.h>
 #include <pcl_symmetry/io/atomic_file.h>
 #include <pcl_symmetry/io/detection_output.h>
+#include <pcl_symmetry/io/output_commit.h>
 #include <pcl_symmetry/io/symmetry_json.h>
+
+#include "readers/pcd_check.h"
 
 #include <pcl/common/io.h>
 #include <pcl/io/pcd_io.h>
 
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
+#include <system_error>
 
 namespace pcl_symmetry {
 
@@ -86,12 +91,21 @@ readDetectionOutput (const std::string& dir)
   if (!std::filesystem::is_directory (dir))
     throw InputError (dir + ": not a directory (expected a folder with symmetry.json and "
                             "labels.pcd)");
+  // A writer killed after its commit point left the new result half moved: finish it.
+  finishInterruptedCommitBeforeReading (dir);
   DetectionOutput output;
   output.symmetry = readSymmetryFile (inDirectory (dir, kSymmetryFileName));
 
   const std::string labels_path = inDirectory (dir, kLabelsFileName);
   if (!std::filesystem::exists (labels_path))
     throw InputError (labels_path + ": missing");
+  // Our own checks first: PCL's reader reports a truncated or malformed file on the console
+  // (and may allocate what the header claims) before it fails.
+  std::error_code error;
+  const std::uintmax_t file_size = std::filesystem::file_size (labels_path, error);
+  if (error)
+    throw InputError (labels_path + ": cannot read (" + error.message () + ")");
+  detail::checkPcdFile (labels_path, file_size);
   pcl::PCLPointCloud2 header;
   pcl::PCDReader reader;
   if (reader.readHeader (labels_path, header) != 0)

@@ -99,7 +99,9 @@ public:
 
   /** \brief Run the pipeline on \a scan (its cloud, local frame; normals used when
     * scan.has_normals and normals.use_input).
-    * \throws InputError when the scan has fewer than 3 finite points. */
+    * \throws InputError when the scan has fewer than 3 finite points, or when its points span
+    *   more than 1e15 (coordinates around 1e30 that recentring cannot bring into float
+    *   range; the message names the scan). */
   DetectionResult
   detect (const Scan& scan) const;
 
