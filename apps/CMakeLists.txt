@@ -1,5 +1,6 @@
 # Every apps/<name>.cpp builds <build>/bin/pcl_symmetry_<name>: a thin shell over the library.
-add_library(pcl_symmetry_app_common STATIC common/app_main.cpp common/symmetry_input.cpp common/file_frame_blob.cpp)
+add_library(pcl_symmetry_app_common STATIC common/app_main.cpp common/symmetry_input.cpp
+  common/file_frame_blob.cpp common/output_staging.cpp)
 target_include_directories(pcl_symmetry_app_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pcl_symmetry_app_common PUBLIC pcl_symmetry::pcl_symmetry CLI11::CLI11)
 pcl_symmetry_set_warnings(pcl_symmetry_app_common)

@@ -19,6 +19,7 @@
   * again. */
 
 #include "common/app_main.h"
+#include "common/output_staging.h"
 
 #include <pcl_symmetry/common/errors.h>
 #include <pcl_symmetry/detection/symmetry_detector.h>
@@ -30,20 +31,16 @@
 #include <pcl_symmetry/io/detection_output.h>
 #include <pcl_symmetry/io/detection_visuals.h>
 #include <pcl_symmetry/io/feature_graph_file.h>
-#include <pcl_symmetry/io/output_commit.h>
 #include <pcl_symmetry/io/scan_io.h>
 
 #include <pcl/common/io.h>
 #include <pcl/io/pcd_io.h>
 
-#include <fcntl.h>
 #include <omp.h>
-#include <sys/file.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -156,156 +153,6 @@ private:
   std::string stage_;
   int percent_ = -1;
   std::size_t drawn_ = 0;
-};
-
-/** \throws pcl_symmetry::OutputError when something is in the way of an output file \a names
-  * (relative paths) in \a dir: a directory of that name, or a file where its folder goes. */
-void
-checkOutputTargets (const std::string& dir, const std::vector<std::string>& names)
-{
-  for (const std::string& name : names) {
-    const fs::path target = fs::path (dir) / name;
-    std::error_code error;
-    if (fs::is_directory (target, error))
-      throw pcl_symmetry::OutputError (target.string () + ": is a directory, expected a file name");
-    const fs::path folder = target.parent_path ();
-    if (fs::exists (folder, error) && !fs::is_directory (folder, error))
-      throw pcl_symmetry::OutputError (folder.string () + ": exists and is not a directory");
-  }
-}
-
-/** All outputs of a run: written into a staging folder inside DIR, moved into DIR by
-  * commit (); on destruction without commit, the staging folder and any directory the run
-  * created are removed. */
-class OutputStaging
-{
-public:
-  OutputStaging (std::string dir, fs::path created_root)
-    : dir_ (std::move (dir)), created_root_ (std::move (created_root))
-  {
-    // Remove on failure only what this run creates.
-    std::error_code error;
-    if (!created_root_.empty () && fs::exists (created_root_, error))
-      created_root_.clear ();
-    try {
-      pcl_symmetry::prepareOutputDirectory (dir_);
-      std::string pattern = (fs::path (dir_) / ".pcl_symmetry_detect-XXXXXX").string ();
-      std::vector<char> buffer (pattern.begin (), pattern.end ());
-      buffer.push_back ('\0');
-      if (!::mkdtemp (buffer.data ()))
-        throw pcl_symmetry::OutputError (dir_ + ": cannot create a folder in it (" +
-                                         std::strerror (errno) + ")");
-      staging_ = buffer.data ();
-      // Held while this run is alive: a later run removes the staging folders of killed runs
-      // (their lock is free) and leaves those of running ones alone.
-      lock_ = ::open (staging_.c_str (), O_RDONLY | O_DIRECTORY);
-      if (lock_ >= 0)
-        ::flock (lock_, LOCK_EX | LOCK_NB);
-      removeStaleStagingFolders ();
-    }
-    catch (...) {
-      discard ();
-      throw;
-    }
-  }
-  ~OutputStaging ()
-  {
-    discard ();
-    if (lock_ >= 0)
-      ::close (lock_);
-  }
-  OutputStaging (const OutputStaging&) = delete;
-  OutputStaging&
-  operator= (const OutputStaging&) = delete;
-
-  /** \return where to write \a name (a path relative to DIR) before the commit. */
-  std::string
-  path (const std::string& name) const
-  {
-    return (staging_ / name).string ();
-  }
-
-  /** Run \a write_files, naming DIR instead of the staging folder in its errors. */
-  template <typename Write>
-  void
-  write (Write&& write_files) const
-  {
-    try {
-      write_files ();
-    }
-    catch (const pcl_symmetry::OutputError& e) {
-      throw pcl_symmetry::OutputError (unstaged (e.what ()));
-    }
-    catch (const std::invalid_argument& e) {
-      throw std::invalid_argument (unstaged (e.what ()));
-    }
-  }
-
-  /** Replace the result in DIR by the staged files, all together (commitStagedOutputs: one
-    * rename is the commit point; a reader finishes a commit this process did not live to
-    * finish). \throws pcl_symmetry::OutputError naming the file that cannot be moved. */
-  void
-  commit (const std::vector<std::string>& names)
-  {
-    // A folder in the way is the one failure a rename in the same directory can meet: check
-    // for it (again) before moving anything.
-    checkOutputTargets (dir_, names);
-    pcl_symmetry::commitStagedOutputs (dir_, staging_.string ());
-    committed_ = true;
-  }
-
-private:
-  std::string
-  unstaged (std::string message) const
-  {
-    const std::string staging = staging_.string ();
-    for (auto at = message.find (staging); at != std::string::npos && !staging.empty ();
-         at = message.find (staging))
-      message.replace (at, staging.size (), dir_);
-    return message;
-  }
-
-  /** Removes the staging folders that killed runs left in DIR: those whose lock nobody holds
-    * and that are older than a minute (a run that has just created its folder may not hold the
-    * lock yet). */
-  void
-  removeStaleStagingFolders () const
-  {
-    std::error_code error;
-    for (fs::directory_iterator it (dir_, error), end; !error && it != end; it.increment (error)) {
-      const std::string name = it->path ().filename ().string ();
-      if (name.rfind (".pcl_symmetry_detect-", 0) != 0 || it->path () == staging_ ||
-          !it->is_directory (error))
-        continue;
-      const auto age = fs::file_time_type::clock::now () - fs::last_write_time (it->path (), error);
-      if (error || age < std::chrono::minutes (1))
-        continue;
-      const int fd = ::open (it->path ().c_str (), O_RDONLY | O_DIRECTORY);
-      if (fd < 0)
-        continue;
-      if (::flock (fd, LOCK_EX | LOCK_NB) == 0)
-        fs::remove_all (it->path (), error);
-      ::close (fd);
-    }
-  }
-
-  void
-  discard ()
-  {
-    if (committed_)
-      return;
-    std::error_code error;
-    if (!staging_.empty ())
-      fs::remove_all (staging_, error);
-    if (!created_root_.empty ())
-      fs::remove_all (created_root_, error);
-  }
-
-  std::string dir_;
-  fs::path created_root_;
-  fs::path staging_;
-  int lock_ = -1;
-  bool committed_ = false;
 };
 
 /** A generated scene as the detector's input: x y z only, as in the scan.pcd it writes, so
@@ -470,7 +317,7 @@ main (int argc, char** argv)
     // Fail on an unusable output directory before the work, without creating anything yet.
     const fs::path created_root = pcl_symmetry::apps::checkOutputDirectory (output);
     const std::vector<std::string> names = outputNames (!demo.empty ());
-    checkOutputTargets (output, names);
+    pcl_symmetry::apps::checkOutputTargets (output, names);
 
     // Each stage line is printed once the stage has succeeded, so that an error message is
     // never glued to a half-printed line.
@@ -526,7 +373,7 @@ main (int argc, char** argv)
     pcl_symmetry::apps::StageTimer write_timer;
     pcl::PointCloud<pcl::PointXYZ> points_local;
     pcl::copyPointCloud (*scan.cloud, points_local);
-    OutputStaging staging (output, created_root);
+    pcl_symmetry::apps::OutputStaging staging (output, created_root, kAppName);
     staging.write ([&] () {
       pcl_symmetry::writeDetectionOutput (staging.path (""), scan, result.symmetry);
       pcl_symmetry::writeInstancesPly (staging.path ("instances.ply"), points_local,

@@ -7,6 +7,7 @@
   * DIR/instances.ply (the processed mesh, face colours by instance) and DIR/symmetry.json. */
 
 #include "common/app_main.h"
+#include "common/output_staging.h"
 
 #include <pcl_symmetry/common/errors.h>
 #include <pcl_symmetry/io/atomic_file.h>
@@ -19,6 +20,7 @@
 #include <filesystem>
 #include <iostream>
 #include <string>
+#include <vector>
 
 namespace fs = std::filesystem;
 
@@ -71,9 +73,10 @@ main (int argc, char** argv)
     parameters.threads = static_cast<unsigned> (threads > 0 ? threads : 0);
     pcl_symmetry::MeshSymmetryDetector detector;
     detector.setParameters (parameters);
-    pcl_symmetry::apps::checkOutputDirectory (output);
-    const char* const names[] = {"face_labels.txt", "instances.ply", "symmetry.json"};
-    for (const char* name : names)
+    const fs::path created_root = pcl_symmetry::apps::checkOutputDirectory (output);
+    const std::vector<std::string> names = {"face_labels.txt", "instances.ply", "symmetry.json"};
+    pcl_symmetry::apps::checkOutputTargets (output, names);
+    for (const std::string& name : names)
       pcl_symmetry::checkNotSameFile (input, (fs::path (output) / name).string ());
 
     pcl_symmetry::apps::StageTimer timer;
@@ -127,15 +130,17 @@ main (int argc, char** argv)
     std::fflush (stdout);
 
     timer = pcl_symmetry::apps::StageTimer ();
-    pcl_symmetry::prepareOutputDirectory (output);
+    // All three files, or none: staged, then committed with one rename.
     pcl_symmetry::SymmetrySet symmetry = result.symmetry;
     symmetry.producer = app;
-    pcl_symmetry::writeFaceLabels ((fs::path (output) / "face_labels.txt").string (),
-                                   result.face_labels);
-    pcl_symmetry::writeInstancesMeshPly ((fs::path (output) / "instances.ply").string (),
-                                         result.processed, result.triangle_labels, symmetry);
-    pcl_symmetry::writeSymmetryFile ((fs::path (output) / "symmetry.json").string (), symmetry,
-                                     true);
+    pcl_symmetry::apps::OutputStaging staging (output, created_root, app);
+    staging.write ([&] () {
+      pcl_symmetry::writeFaceLabels (staging.path ("face_labels.txt"), result.face_labels);
+      pcl_symmetry::writeInstancesMeshPly (staging.path ("instances.ply"), result.processed,
+                                           result.triangle_labels, symmetry);
+      pcl_symmetry::writeSymmetryFile (staging.path ("symmetry.json"), symmetry, true);
+    });
+    staging.commit (names);
     std::cout << "Wrote " << output << " ";
     timer.done (mesh.num_input_faces);
     return 0;
