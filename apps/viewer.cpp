@@ -25,6 +25,7 @@
 #include "viewer/scene.h"
 #include "viewer/script.h"
 #include "viewer/session.h"
+#include "viewer/window_input.h"
 
 #include <pcl_symmetry/common/errors.h>
 #include <pcl_symmetry/io/atomic_file.h>
@@ -106,31 +107,23 @@ readScriptFile (const std::string& path)
 }
 
 void
+writeScreenshot (Session& session, const std::string& path, const ViewOptions& options,
+                 const Scene& scene, pcl_symmetry::apps::StageTimer& timer)
+{
+  session.screenshot (path);
+  std::cout << "Wrote " << path << " (" << options.width << "x" << options.height << ", layer "
+            << layerName (session.shownLayer ()) << ", camera " << options.camera << ") ";
+  timer.done (scene.points->size ());
+}
+
+void
 runInteractive (const ViewerInput& input, Scene& scene, const ViewOptions& options)
 {
   requireDisplay ("the viewer window");
   pcl::visualization::PCLVisualizer viewer (kAppName);
   viewer.setSize (options.width, options.height);
   Session session (viewer, input, scene, options);
-  // PCLVisualizer reports every key twice (down and up): act on the release only.
-  viewer.registerKeyboardCallback ([&session] (const pcl::visualization::KeyboardEvent& e) {
-    if (!e.keyUp () || e.isCtrlPressed () || e.isAltPressed ())
-      return;
-    const char key = e.getKeyCode () ? static_cast<char> (e.getKeyCode ())
-                                     : (e.getKeySym ().size () == 1 ? e.getKeySym ()[0] : 0);
-    const std::string message = session.handleKey (key);
-    if (!message.empty ())
-      std::cout << message << std::endl;
-  });
-  viewer.registerPointPickingCallback (
-      [&session, &scene] (const pcl::visualization::PointPickingEvent& e) {
-        const pcl::index_t index = e.getPointIndex ();
-        if (index < 0 || static_cast<std::size_t> (index) >= scene.points->size ())
-          return;
-        const std::size_t shown = static_cast<std::size_t> (index);
-        std::cout << (session.paint_mode ? session.paint (shown) : session.pick (shown).text)
-                  << std::endl;
-      });
+  connectWindowInput (viewer, session, scene);
   std::cout << "Showing layer " << layerName (session.shownLayer ())
             << "; press h for help, shift + click to pick, d to paint, q to quit" << std::endl;
   viewer.spin ();
@@ -310,19 +303,26 @@ main (int argc, char** argv)
       return 0;
     }
     requireDisplay (screenshot.empty () ? script_path : screenshot);
-    pcl::visualization::PCLVisualizer viewer (kAppName, false);
-    viewer.getRenderWindow ()->SetOffScreenRendering (1);
+    if (script.empty ()) {
+      // A screenshot alone: off-screen, no window.
+      pcl::visualization::PCLVisualizer viewer (kAppName, false);
+      viewer.getRenderWindow ()->SetOffScreenRendering (1);
+      viewer.setShowFPS (false);
+      viewer.setSize (options.width, options.height);
+      Session session (viewer, view, scene, options);
+      writeScreenshot (session, screenshot, options, scene, timer);
+      return 0;
+    }
+    // A script: a window with its interactor (never started), whose callbacks get the
+    // script's clicks and keys as they get a user's.
+    pcl::visualization::PCLVisualizer viewer (kAppName);
     viewer.setShowFPS (false);
     viewer.setSize (options.width, options.height);
     Session session (viewer, view, scene, options);
-    runScript (script, script_path, session);
-    if (!screenshot.empty ()) {
-      session.screenshot (screenshot);
-      std::cout << "Wrote " << screenshot << " (" << options.width << "x" << options.height
-                << ", layer " << layerName (session.shownLayer ()) << ", camera "
-                << options.camera << ") ";
-      timer.done (scene.points->size ());
-    }
+    connectWindowInput (viewer, session, scene);
+    runScript (script, script_path, session, viewer);
+    if (!screenshot.empty ())
+      writeScreenshot (session, screenshot, options, scene, timer);
     return 0;
   });
 }

@@ -1,5 +1,7 @@
 #include "script.h"
 
+#include "window_input.h"
+
 #include <pcl_symmetry/common/errors.h>
 
 #include <cmath>
@@ -80,9 +82,11 @@ checkArguments (const ScriptCommand& c, const std::string& source)
     fail (source, c.line, "key: expected one character, got " + arg (1));
 }
 
-/** The shown point a pixel or a point command names. */
-std::size_t
-targetOf (const ScriptCommand& c, const std::string& source, Session& session)
+/** A shift + click at the pixel a pick or paint command names, through the interactor, in
+  * pick or paint mode as the command says. */
+void
+click (const ScriptCommand& c, const std::string& source, Session& session,
+       pcl::visualization::PCLVisualizer& viewer)
 {
   const std::string& name = c.words[0];
   long long x = 0, y = 0;
@@ -101,11 +105,14 @@ targetOf (const ScriptCommand& c, const std::string& source, Session& session)
     parseIndex (c.words[1], x);
     parseIndex (c.words[2], y);
   }
-  const auto picked = session.pickPixel (static_cast<int> (x), static_cast<int> (y));
-  if (!picked)
+  const bool paint_mode = session.paint_mode;
+  session.paint_mode = name.rfind ("paint", 0) == 0;
+  const std::size_t before = session.clicksHandled ();
+  sendShiftClick (viewer, static_cast<int> (x), static_cast<int> (y));
+  session.paint_mode = paint_mode;
+  if (session.clicksHandled () == before)
     fail (source, c.line, name + ": no point under pixel (" + std::to_string (x) + ", " +
                               std::to_string (y) + ")");
-  return *picked;
 }
 
 } // namespace
@@ -141,10 +148,13 @@ parseScript (const std::string& text, const std::string& source)
 
 void
 runScript (const std::vector<ScriptCommand>& commands, const std::string& source,
-           Session& session)
+           Session& session, pcl::visualization::PCLVisualizer& viewer)
 {
   for (const ScriptCommand& c : commands) {
     const std::string& name = c.words[0];
+    // The clicks and keys print what their callbacks print, after the command line.
+    std::cout << "> " << name << (c.words.size () > 1 ? " " + c.words[1] : "")
+              << (c.words.size () > 2 ? " " + c.words[2] : "") << std::endl;
     std::string message;
     if (name == "layer")
       message = session.showLayer (layerByName (c.words[1]));
@@ -156,10 +166,8 @@ runScript (const std::vector<ScriptCommand>& commands, const std::string& source
       session.placeCamera (c.words[1]);
       message = "Camera " + c.words[1];
     }
-    else if (name == "pick" || name == "pick-point")
-      message = session.pick (targetOf (c, source, session)).text;
-    else if (name == "paint" || name == "paint-point")
-      message = session.paint (targetOf (c, source, session));
+    else if (name == "pick" || name == "pick-point" || name == "paint" || name == "paint-point")
+      click (c, source, session, viewer);
     else if (name == "brush") {
       session.brush_radius = std::stof (c.words[1]);
       message = "Brush radius " + c.words[1] + " m";
@@ -180,10 +188,9 @@ runScript (const std::vector<ScriptCommand>& commands, const std::string& source
       message = "Wrote " + c.words[1];
     }
     else if (name == "key")
-      message = session.handleKey (c.words[1][0]);
-    std::cout << "> " << name << (c.words.size () > 1 ? " " + c.words[1] : "")
-              << (c.words.size () > 2 ? " " + c.words[2] : "") << "\n"
-              << message << std::endl;
+      sendKey (viewer, c.words[1][0]);
+    if (!message.empty ())
+      std::cout << message << std::endl;
   }
 }
 

@@ -1,8 +1,9 @@
 #pragma once
 
 /** \file script.h  The commands of pcl_symmetry_viewer --script: what a user does with keys
-  * and the mouse, one command per line, run against the same Session methods, so that tests
-  * and scripts drive the viewer as a user does.
+  * and the mouse, one command per line. Clicks and keys are sent through the window's VTK
+  * interactor (window_input.h) to the same callbacks a user's reach, so that tests and
+  * scripts drive the viewer as a user does.
   *
   *   layer raw|instances|residuals|paint     overlay keypoints|graph|matches
   *   reconstructed off|over|beside           camera front|top|iso
@@ -17,6 +18,8 @@
   * Blank lines and lines starting with # are skipped. */
 
 #include "session.h"
+
+#include <pcl/visualization/pcl_visualizer.h>
 
 #include <string>
 #include <vector>
@@ -37,12 +40,13 @@ struct ScriptCommand
 std::vector<ScriptCommand>
 parseScript (const std::string& text, const std::string& source);
 
-/** Runs \a commands in order on \a session, printing one line (or paragraph) per command to
-  * stdout. \throws InputError when a command cannot be carried out (a pick beside every
+/** Runs \a commands in order on \a session, shown in \a viewer (with an interactor whose
+  * callbacks connectWindowInput () set), printing one line (or paragraph) per command to
+  * stdout. \throws InputError when a command cannot be carried out (a click beside every
   * point, a point index beyond the scan), OutputError when a file cannot be written. */
 void
 runScript (const std::vector<ScriptCommand>& commands, const std::string& source,
-           Session& session);
+           Session& session, pcl::visualization::PCLVisualizer& viewer);
 
 } // namespace viewer
 } // namespace pcl_symmetry

@@ -12,7 +12,6 @@
 #include <vtkCamera.h>
 #include <vtkPNGWriter.h>
 #include <vtkPointData.h>
-#include <vtkPointPicker.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkRenderWindow.h>
@@ -366,27 +365,6 @@ Session::placeCamera (const std::string& kind)
   renderer->ResetCameraClippingRange ();
 }
 
-std::optional<std::size_t>
-Session::pickPixel (int x, int y)
-{
-  const auto actor = viewer_.getCloudActorMap ()->find (kCloudId);
-  if (actor == viewer_.getCloudActorMap ()->end ())
-    return std::nullopt;
-  vtkRenderWindow* window = viewer_.getRenderWindow ();
-  window->Render ();
-  const int height = window->GetSize ()[1];
-  auto picker = vtkSmartPointer<vtkPointPicker>::New ();
-  picker->SetTolerance (0.004);
-  picker->PickFromListOn ();
-  picker->AddPickList (actor->second.actor);
-  if (!picker->Pick (x, height - 1 - y, 0.0, rendererOf (viewer_)))
-    return std::nullopt;
-  const vtkIdType id = picker->GetPointId ();
-  if (id < 0 || static_cast<std::size_t> (id) >= scene_.points->size ())
-    return std::nullopt;
-  return static_cast<std::size_t> (id);
-}
-
 std::optional<std::array<int, 2>>
 Session::pixelOf (std::size_t scan_index)
 {
@@ -628,6 +606,13 @@ Session::help () const
        << "  pcl_viewer's keys: r reset camera, +/- point size, o perspective/parallel, "
           "j screenshot, c camera parameters, q quit";
   return text.str ();
+}
+
+std::string
+Session::handleClick (std::size_t shown_index)
+{
+  ++clicks_handled_;
+  return paint_mode ? paint (shown_index) : pick (shown_index).text;
 }
 
 std::string

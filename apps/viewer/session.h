@@ -2,8 +2,9 @@
 
 /** \file session.h  One viewing and editing session of pcl_symmetry_viewer on a
   * PCLVisualizer: the colour layers, the overlays, picking and simultaneous painting (thesis
-  * ch. 2.9.1, through SymmetryEditor). The keys and the mouse of the window and the commands
-  * of a --script call the same methods, so a script drives exactly what a user does. */
+  * ch. 2.9.1, through SymmetryEditor). The window's keyboard and point picking callbacks call
+  * handleKey () and handleClick (); a --script sends its keys and clicks through the same
+  * interactor, so a script drives exactly what a user does. */
 
 #include "camera.h"
 #include "scene.h"
@@ -84,11 +85,6 @@ public:
   std::string
   showReconstructed (const std::string& mode);
 
-  /** The shown point under pixel (\a x, \a y) (origin top left, as in the PNG), picked as a
-    * shift-click picks (vtkPointPicker on the scan's points), or none. */
-  std::optional<std::size_t>
-  pickPixel (int x, int y);
-
   /** The pixel (origin top left) where scan point \a scan_index is drawn, or none when it is
     * not shown or outside the picture. */
   std::optional<std::array<int, 2>>
@@ -134,6 +130,19 @@ public:
   std::string
   handleKey (char key);
 
+  /** What a shift + click on the shown point \a shown_index does (the point picking callback
+    * calls it): a paint stroke in paint mode, else a pick. \return the message to print. */
+  std::string
+  handleClick (std::size_t shown_index);
+
+  /** How many clicks handleClick () has handled (a click beside every point reaches no
+    * callback: a script tells so by this count). */
+  std::size_t
+  clicksHandled () const
+  {
+    return clicks_handled_;
+  }
+
 private:
   void
   applyColours (const Colours& colours);
@@ -155,6 +164,7 @@ private:
   Colours reconstructed_colours_;
   vtkSmartPointer<vtkScalarBarActor> colour_bar_;
   bool text_added_ = false;
+  std::size_t clicks_handled_ = 0;
 
   /** The painted copy of the scan (local frame, every scan point) and its editor. */
   pcl::PointCloud<pcl::PointXYZRGB>::Ptr painted_;

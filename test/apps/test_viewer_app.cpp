@@ -1,8 +1,13 @@
 /** \file test_viewer_app.cpp  Runs the pcl_symmetry_viewer binary (first command line
-  * argument) on a result of pcl_symmetry_detect (second argument): under xvfb-run, its
-  * screenshots have the requested size, show the whole scan and are written atomically; a
-  * result of another cloud, a missing residuals.ply, no display and bad command lines give
-  * one-line errors. The screenshot tests skip when xvfb-run is not installed. */
+  * argument) on a result of pcl_symmetry_detect (second argument), under xvfb-run: its
+  * screenshots have the requested size, show the whole scan and are written atomically; the
+  * overlays, the residual colour bar and a reconstructed cloud beside the scan are drawn;
+  * shift + clicks sent through the window's interactor (--script pick-point) report the true
+  * instance of the point; a paint stroke on one instance colours exactly the same region of
+  * every instance of its set and undo takes it back; on the shared real scans (when present)
+  * the instance colours cover the share of points the symmetry file covers. A result of
+  * another cloud, a missing residuals.ply, no display and bad command lines give one-line
+  * errors. The screenshot tests skip when xvfb-run is not installed. */
 
 #include "support/app_run.h"
 #include "support/temp_dir.h"
