@@ -111,6 +111,14 @@ SymmetryDetector::detect (const Scan& scan) const
     if (progress_)
       progress_ (stage, fraction);
   };
+  // Cancelled: an empty result that says so.
+  const auto stop = [this, &result] () {
+    if (!(cancel_ && cancel_ ()))
+      return false;
+    result.cancelled = true;
+    result.symmetry.instance_sets.clear ();
+    return true;
+  };
 
   // Finite points, and their normals when the scan has usable ones.
   Cloud::Ptr cloud (new Cloud);
@@ -169,6 +177,8 @@ SymmetryDetector::detect (const Scan& scan) const
   // Keypoints and descriptors (ch. 2.3.1).
   start = Clock::now ();
   report ("keypoints", 0.0);
+  if (stop ())
+    return result;
   SlippageKeypoint<pcl::PointXYZ, pcl::Normal> detector;
   detector.setInputCloud (cloud);
   detector.setNormals (normals);
@@ -206,6 +216,8 @@ SymmetryDetector::detect (const Scan& scan) const
 
   start = Clock::now ();
   report ("descriptors", 0.0);
+  if (stop ())
+    return result;
   pcl::PointCloud<RingCurvatureSignature56> descriptors;
   if (!result.keypoints.empty ()) {
     RingCurvatureHistogram<pcl::PointXYZ, pcl::Normal> describer;
@@ -222,6 +234,8 @@ SymmetryDetector::detect (const Scan& scan) const
   // Feature graph and RANSAC subgraph matching (ch. 2.3.2, 2.4).
   start = Clock::now ();
   report ("graph", 0.0);
+  if (stop ())
+    return result;
   auto graph = std::make_shared<FeatureGraph> ();
   if (!result.keypoints.empty () && descriptors.size () == result.keypoints.size ())
     graph->buildFromKeypoints (result.keypoints, descriptors, p.graph.neighbours);
@@ -230,6 +244,8 @@ SymmetryDetector::detect (const Scan& scan) const
 
   start = Clock::now ();
   report ("matching", 0.0);
+  if (stop ())
+    return result;
   SymmetrySet matched;
   {
     FeatureGraphMatcher matcher;
@@ -247,6 +263,8 @@ SymmetryDetector::detect (const Scan& scan) const
     matcher.setNumberOfThreads (threads);
     if (p.matching.icp_verification)
       matcher.setCandidateVerifier (IcpCandidateVerifier<pcl::PointXYZ> (cloud, graph));
+    // Not cancelled inside (a cancelled match () logs an error; matching is short): the
+    // check before growing stops the run.
     matcher.setProgressCallback ([&] (double f) {
       report ("matching", f);
       return true;
@@ -261,6 +279,8 @@ SymmetryDetector::detect (const Scan& scan) const
   // cloud indices through keypoint_points.
   start = Clock::now ();
   report ("growing", 0.0);
+  if (stop ())
+    return result;
   SymmetricRegionGrowing<pcl::PointXYZ, pcl::Normal> growing;
   growing.setInputCloud (cloud);
   growing.setInputNormals (normals);
@@ -270,7 +290,7 @@ SymmetryDetector::detect (const Scan& scan) const
   growing.setSymmetry (matched, keypoint_points);
   growing.setProgressCallback ([&] (double f) {
     report ("growing", f);
-    return true;
+    return !(cancel_ && cancel_ ());
   });
   std::vector<pcl::PointIndices> regions;
   if (!matched.instance_sets.empty ())
@@ -278,6 +298,8 @@ SymmetryDetector::detect (const Scan& scan) const
   result.resolved.growing = growing.getStatistics ();
   result.timings_ms.emplace_back ("growing", millisecondsSince (start));
   report ("growing", 1.0);
+  if (stop ())
+    return result;
 
   // Back to the scan's indices: points via to_scan, features stay keypoint indices.
   const SymmetrySet& grown = growing.getResult ();

@@ -56,6 +56,9 @@ struct PCL_SYMMETRY_EXPORT DetectionResult
   std::size_t finite_points = 0;
   /** Points labelled with an instance. */
   std::size_t points_covered = 0;
+  /** true when the cancel callback stopped the run: the result is then empty (no instance
+    * sets) and must not be written as a detection result. */
+  bool cancelled = false;
 };
 
 /** \brief The whole rigid pipeline of thesis ch. 2 on one scan: normals (when the scan has
@@ -97,6 +100,18 @@ public:
     progress_ = std::move (progress);
   }
 
+  /** Asked between the stages and during region growing: when it returns true the run stops
+    * as soon as it can (normal estimation, keypoints, descriptors and matching finish the
+    * stage they are in) and detect () returns an empty result with cancelled = true. Called
+    * from the thread that called detect (); it must be cheap (e.g. read a flag). */
+  using CancelCallback = std::function<bool ()>;
+
+  void
+  setCancelCallback (CancelCallback cancel)
+  {
+    cancel_ = std::move (cancel);
+  }
+
   /** \brief Run the pipeline on \a scan (its cloud, local frame; normals used when
     * scan.has_normals and normals.use_input).
     * \throws InputError when the scan has fewer than 3 finite points, or when its points span
@@ -108,6 +123,7 @@ public:
 private:
   DetectionParameters parameters_;
   ProgressCallback progress_;
+  CancelCallback cancel_;
 };
 
 } // namespace pcl_symmetry
