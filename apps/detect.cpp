@@ -102,7 +102,7 @@ openViewer (const std::string& scan, const std::string& symmetry)
 /** Set by SIGINT / SIGTERM: the run stops at the next stage and writes nothing. */
 volatile std::sig_atomic_t g_interrupted = 0;
 
-extern "C" void
+void
 onInterrupt (int)
 {
   g_interrupted = 1;

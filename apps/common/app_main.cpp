@@ -1,10 +1,13 @@
 #include "common/app_main.h"
 
 #include <pcl_symmetry/common/errors.h>
+#include <pcl_symmetry/io/atomic_file.h>
 
 #include <omp.h>
+#include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -17,6 +20,43 @@ namespace fs = std::filesystem;
 
 namespace pcl_symmetry {
 namespace apps {
+
+namespace {
+
+/** The line a Ctrl-C ends an app with, prepared before any signal can come. */
+char g_interrupt_message[256];
+std::size_t g_interrupt_length = 0;
+/** The app's own stderr (LibraryLog redirects STDERR_FILENO while it captures). */
+int g_interrupt_stderr = STDERR_FILENO;
+
+/** SIGINT / SIGTERM: no partial file left (the atomic writes' temporaries removed), one line,
+  * exit 130. Async-signal-safe. */
+void
+onInterrupt (int)
+{
+  removePendingTemporaryFiles ();
+  const ssize_t written = ::write (g_interrupt_stderr, g_interrupt_message, g_interrupt_length);
+  (void) written;
+  ::_exit (130);
+}
+
+void
+stopCleanlyOnInterrupt (const std::string& app_name)
+{
+  const std::string message = app_name + ": interrupted: stopped, no partial file left\n";
+  g_interrupt_length = std::min (message.size (), sizeof (g_interrupt_message));
+  std::memcpy (g_interrupt_message, message.data (), g_interrupt_length);
+  const int own_stderr = ::dup (STDERR_FILENO);
+  if (own_stderr >= 0)
+    g_interrupt_stderr = own_stderr;
+  struct sigaction action = {};
+  action.sa_handler = onInterrupt;
+  sigemptyset (&action.sa_mask);
+  ::sigaction (SIGINT, &action, nullptr);
+  ::sigaction (SIGTERM, &action, nullptr);
+}
+
+} // namespace
 
 int
 runApp (const std::string& app_name, CLI::App& cli, int argc, char** argv,
@@ -35,6 +75,7 @@ runApp (const std::string& app_name, CLI::App& cli, int argc, char** argv,
     std::cerr << app_name << ": error: " << e.what () << " (see --help)\n";
     return 2;
   }
+  stopCleanlyOnInterrupt (app_name);
   try {
     return body ();
   }

@@ -28,7 +28,10 @@ public:
 
 /** Run \a body, mapping CLI parse results and exceptions to exit codes: 0 on success, 2 for a
   * bad command line (a CLI11 parse error or a UsageError), 1 for any other failure, printing
-  * "<app>: error: <message>" to stderr. */
+  * "<app>: error: <message>" to stderr. While \a body runs, Ctrl-C (SIGINT) or SIGTERM
+  * removes the temporary files of the atomic writes in progress, prints "<app>: interrupted:
+  * ..." and exits with 130: no partial file is left (an app may install its own handler to
+  * stop more gently, as pcl_symmetry_detect does). */
 int
 runApp (const std::string& app_name, CLI::App& cli, int argc, char** argv,
         const std::function<int ()>& body);

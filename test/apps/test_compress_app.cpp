@@ -16,6 +16,11 @@
 #include <pcl/io/pcd_io.h>
 
 #include <algorithm>
+#include <chrono>
+#include <csignal>
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -218,6 +223,85 @@ TEST_F (CompressApp, OutputEqualsInputIsRefused)
   expectError (decompress (arg ("s.psym") + " --output " + arg ("s.psym")),
                "pcl_symmetry_decompress", 1, "would overwrite the input");
   EXPECT_EQ (readBytes (path ("s.psym")), psym);
+}
+
+/** Ctrl-C at moments spread over a run (issue #8): the app either finished (a complete .psym)
+  * or stopped with exit 130 and one line, and the output folder holds no file at all: no
+  * partial .psym, no temporary of the atomic write. */
+TEST_F (CompressApp, CtrlCLeavesNoPartialFile)
+{
+  pcl_symmetry::GenerateOptions options;
+  options.num_points = 600000;
+  pcl_symmetry::writeGeneratedScene (path ("big"), pcl_symmetry::generateScene ("facade", options));
+  fs::create_directories (path ("out"));
+  const auto run_until = [&] (double seconds) {
+    const std::string err = path ("capture/interrupted.err");
+    const pid_t child = ::fork ();
+    if (child == 0) {
+      const int err_fd = ::open (err.c_str (), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      const int null_fd = ::open ("/dev/null", O_WRONLY);
+      ::dup2 (null_fd, 1);
+      ::dup2 (err_fd, 2);
+      const std::string input = path ("big/scan.pcd"), symmetry = path ("big/symmetry.json"),
+                        output = path ("out/big.psym");
+      ::execl (compress_path.c_str (), compress_path.c_str (), input.c_str (), "--symmetry",
+               symmetry.c_str (), "--output", output.c_str (), static_cast<char*> (nullptr));
+      ::_exit (127);
+    }
+    const auto start = std::chrono::steady_clock::now ();
+    int status = 0;
+    bool done = false;
+    while (!done && std::chrono::duration<double> (std::chrono::steady_clock::now () - start)
+                            .count () < seconds) {
+      done = ::waitpid (child, &status, WNOHANG) == child;
+      ::usleep (2000);
+    }
+    if (!done) {
+      ::kill (child, SIGINT);
+      ::waitpid (child, &status, 0);
+    }
+    return std::make_pair (status, readBytes (err));
+  };
+  // The uninterrupted time, then interrupts spread over it.
+  const auto start = std::chrono::steady_clock::now ();
+  const auto [full_status, full_err] = run_until (600.0);
+  const double seconds =
+      std::chrono::duration<double> (std::chrono::steady_clock::now () - start).count ();
+  ASSERT_TRUE (WIFEXITED (full_status) && WEXITSTATUS (full_status) == 0) << full_err;
+  std::size_t interrupted = 0;
+  for (const double fraction : {0.2, 0.4, 0.6, 0.7, 0.8, 0.9, 0.95}) {
+    fs::remove_all (path ("out"));
+    fs::create_directories (path ("out"));
+    const auto [status, err] = run_until (fraction * seconds);
+    SCOPED_TRACE ("Ctrl-C after " + std::to_string (fraction * seconds) + " s");
+    std::vector<std::string> left;
+    for (const auto& entry : fs::directory_iterator (path ("out")))
+      left.push_back (entry.path ().filename ().string ());
+    if (WIFSIGNALED (status)) {
+      // Before runApp installs its handler (while the program loads) SIGINT ends it the
+      // default way: nothing can have been written yet.
+      EXPECT_EQ (WTERMSIG (status), SIGINT);
+      EXPECT_TRUE (left.empty ()) << "left: " << left.front ();
+      continue;
+    }
+    if (WEXITSTATUS (status) == 130) {
+      ++interrupted;
+      EXPECT_EQ (err, "pcl_symmetry_compress: interrupted: stopped, no partial file left\n");
+    }
+    else {
+      EXPECT_EQ (WEXITSTATUS (status), 0) << err;
+    }
+    // Nothing, or the complete file (an interrupt after its rename, while the app still
+    // checks the reconstruction error); never a partial one or a temporary.
+    if (!left.empty ()) {
+      EXPECT_EQ (left, std::vector<std::string>{"big.psym"});
+      EXPECT_NO_THROW (pcl_symmetry::readPsymFile (path ("out/big.psym")));
+    }
+    else {
+      EXPECT_EQ (WEXITSTATUS (status), 130) << "finished without writing its output";
+    }
+  }
+  EXPECT_GT (interrupted, 0u) << "no interrupt came before the end of the run";
 }
 
 int

@@ -1,6 +1,7 @@
 #include <pcl_symmetry/common/errors.h>
 #include <pcl_symmetry/io/atomic_file.h>
 
+#include <atomic>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -16,6 +17,41 @@ namespace fs = std::filesystem;
 namespace pcl_symmetry {
 
 namespace {
+
+/** The temporary files of the atomic writes in progress, readable from a signal handler:
+  * fixed storage; a writer claims a slot, writes the path, then publishes it. */
+constexpr int kPendingSlots = 64;
+constexpr std::size_t kPathCapacity = 4096;
+char g_pending_paths[kPendingSlots][kPathCapacity];
+std::atomic<bool> g_pending_claimed[kPendingSlots];
+std::atomic<bool> g_pending_published[kPendingSlots];
+
+/** Remembers \a path as pending; \return its slot, -1 when all are taken or it is too long
+  * (that file is then only not removed on a signal). */
+int
+rememberPending (const std::string& path)
+{
+  if (path.size () >= kPathCapacity)
+    return -1;
+  for (int slot = 0; slot < kPendingSlots; ++slot) {
+    bool expected = false;
+    if (!g_pending_claimed[slot].compare_exchange_strong (expected, true))
+      continue;
+    std::memcpy (g_pending_paths[slot], path.c_str (), path.size () + 1);
+    g_pending_published[slot].store (true, std::memory_order_release);
+    return slot;
+  }
+  return -1;
+}
+
+void
+forgetPending (int slot)
+{
+  if (slot < 0)
+    return;
+  g_pending_published[slot].store (false, std::memory_order_release);
+  g_pending_claimed[slot].store (false, std::memory_order_release);
+}
 
 std::string
 errnoText ()
@@ -68,24 +104,37 @@ writeFileAtomically (const std::string& path,
   if (fs::is_directory (path))
     throw OutputError (path + ": is a directory, expected a file name");
   const std::string temporary = makeTemporaryFile (path);
+  const int slot = rememberPending (temporary);
   bool written = false;
   try {
     written = write_to (temporary);
   }
   catch (...) {
     std::remove (temporary.c_str ());
+    forgetPending (slot);
     throw;
   }
   if (!written) {
     std::remove (temporary.c_str ());
+    forgetPending (slot);
     throw OutputError (path + ": writing failed");
   }
   syncFile (temporary);
-  if (std::rename (temporary.c_str (), path.c_str ()) != 0) {
+  const bool renamed = std::rename (temporary.c_str (), path.c_str ()) == 0;
+  forgetPending (slot);
+  if (!renamed) {
     const std::string reason = errnoText ();
     std::remove (temporary.c_str ());
     throw OutputError (path + ": cannot replace the file (" + reason + ")");
   }
+}
+
+void
+removePendingTemporaryFiles () noexcept
+{
+  for (int slot = 0; slot < kPendingSlots; ++slot)
+    if (g_pending_published[slot].load (std::memory_order_acquire))
+      ::unlink (g_pending_paths[slot]);
 }
 
 void

@@ -19,6 +19,12 @@ PCL_SYMMETRY_EXPORT void
 writeFileAtomically (const std::string& path,
                      const std::function<bool (const std::string& temporary_path)>& write_to);
 
+/** \brief Remove the temporary files of the writeFileAtomically () calls in progress (their
+  * targets are left as they were). Async-signal-safe: an app's SIGINT handler calls it before
+  * _exit (), so that Ctrl-C leaves no partial file behind. */
+PCL_SYMMETRY_EXPORT void
+removePendingTemporaryFiles () noexcept;
+
 /** \brief Atomically write \a contents (bytes) to \a path. \throws OutputError. */
 PCL_SYMMETRY_EXPORT void
 writeTextFileAtomically (const std::string& path, const std::string& contents);
