@@ -429,7 +429,9 @@ public:
         apply (value, name + ".", parameters);
       }
       else
-        fail ("unknown key \"" + name + "\"" + suggestion (name));
+        // Quoted as JSON: a key may hold a newline or other control characters.
+        fail ("unknown key " + Json (name).dump (-1, ' ', false, Json::error_handler_t::replace) +
+              suggestion (name));
     }
   }
 

@@ -111,6 +111,17 @@ public:
     return path.empty () ? std::string (key) : path + "." + key;
   }
 
+  /** \a key of the file as it may appear in a one-line message: as it is, or JSON-quoted
+    * when it holds a control character (a newline would break the line). */
+  static std::string
+  printable (const std::string& key)
+  {
+    const bool plain = std::none_of (key.begin (), key.end (), [] (char c) {
+      return static_cast<unsigned char> (c) < 0x20 || c == 0x7f;
+    });
+    return plain ? key : Json (key).dump (-1, ' ', false, Json::error_handler_t::replace);
+  }
+
   static std::string
   index (const std::string& path, std::size_t i)
   {
@@ -354,7 +365,8 @@ symmetryFromJson (const std::string& text, const std::string& source)
 
   const std::string format = reader.string (reader.required (root, "", "format"), "format");
   if (format != kSymmetryFormat)
-    reader.fail ("format", "\"" + format + "\" is not supported (expected \"" +
+    reader.fail ("format", Json (format).dump (-1, ' ', false, Json::error_handler_t::replace) +
+                               " is not supported (expected \"" +
                                kSymmetryFormat + "\")");
 
   SymmetrySet symmetry;
@@ -373,12 +385,14 @@ symmetryFromJson (const std::string& text, const std::string& source)
   if (const auto parameters = root.find ("parameters"); parameters != root.end ()) {
     reader.expectObject (*parameters, "parameters");
     for (const auto& [name, value] : parameters->items ())
-      symmetry.parameters[name] = reader.parameter (value, "parameters." + name);
+      symmetry.parameters[name] =
+          reader.parameter (value, "parameters." + Reader::printable (name));
   }
   if (const auto timings = root.find ("timings_ms"); timings != root.end ()) {
     reader.expectObject (*timings, "timings_ms");
     for (const auto& [stage, value] : timings->items ())
-      symmetry.timings_ms[stage] = reader.number (value, "timings_ms." + stage);
+      symmetry.timings_ms[stage] =
+          reader.number (value, "timings_ms." + Reader::printable (stage));
   }
 
   const Json& sets = reader.array (reader.required (root, "", "instance_sets"), "instance_sets");
