@@ -147,6 +147,8 @@ malformedScans ()
        "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 3\nHEIGHT "
        "1\nPOINTS 3\nDATA ascii\n0 0 0\n1 0 0\n0 1 0\n",
        "SIZE"},
+      {"PcdWhiteSpaceLine", "in.pcd", "VERSION 0.7\n \r\n" + pcdHeader (1).substr (12) + "0 0 0\n",
+       "line 2: a line of only white space"},
       {"PcdNotANumber", "in.pcd", pcdHeader (3) + "0 0 0\n1 zz 0\n0 1 0\n", "zz"},
       {"PcdTruncatedBinary", "in.pcd", pcdHeader (100, "binary") + std::string (400, '\x01'),
        "truncated"},

@@ -274,6 +274,15 @@ TEST (ReadPcd, Errors)
   twice.replace (twice.find ("POINTS 2"), 8, "POINTS 2000000000\nPOINTS 2");
   path = writeIn (dir, "twice.pcd", twice + "1 2 3\n4 5 6\n");
   EXPECT_INPUT_ERROR (readScan (path), path, "PCD header line 10: 'POINTS' is given twice");
+  // PCL skips empty lines, but crashes on a line of white space before FIELDS and reads no
+  // points with one after it.
+  path = writeIn (dir, "blank.pcd", "VERSION .7\r\n\r\n" + header.substr (11) + "1 2 3\n4 5 6\n");
+  EXPECT_INPUT_ERROR (readScan (path), path, "PCD header line 2: a line of only white space");
+  path = writeIn (dir, "blank_after_fields.pcd",
+                  "FIELDS x y z\n \t\n" + header.substr (24) + "1 2 3\n4 5 6\n");
+  EXPECT_INPUT_ERROR (readScan (path), path, "PCD header line 2: a line of only white space");
+  path = writeIn (dir, "empty_line.pcd", "FIELDS x y z\n\n" + header.substr (24) + "1 2 3\n4 5 6\n");
+  EXPECT_EQ (readScan (path).cloud->size (), 2u);
   std::string lying_binary = lying;
   lying_binary.replace (lying_binary.find ("DATA ascii"), 10, "DATA binary");
   path = writeIn (dir, "f.pcd", lying_binary + std::string (24, '\0'));

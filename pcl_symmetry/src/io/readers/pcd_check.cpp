@@ -85,10 +85,16 @@ parseHeader (std::string_view head, std::uintmax_t file_size, const std::string&
   std::vector<std::string_view> tokens;
   bool has_data = false;
   std::vector<std::string> seen;
-  while (!has_data && nextLfLine (head, pos, line))
+  for (std::size_t line_start = pos; !has_data && nextLfLine (head, pos, line); line_start = pos)
   {
     ++line_number;
     splitTokens (line, tokens);
+    // PCL skips empty lines only: on a line of spaces, tabs or a lone CR its reader
+    // dereferences a null pointer before FIELDS (found by fuzz/fuzz_pcd) and reads no points
+    // after it.
+    const bool raw_empty = head[line_start] == '\n'; // nextLfLine drops a CR, PCL does not
+    if (tokens.empty () && !raw_empty)
+      fail (line_number, "a line of only white space (PCL's PCD reader cannot read it)");
     if (tokens.empty () || tokens[0][0] == '#')
       continue;
     const std::string_view keyword = tokens[0];
