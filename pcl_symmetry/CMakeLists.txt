@@ -41,6 +41,7 @@ add_subdirectory(src/detection)
 add_subdirectory(src/generation)
 add_subdirectory(src/evaluation)
 add_subdirectory(src/mesh)
+add_subdirectory(src/image)
 
 install(TARGETS pcl_symmetry EXPORT pcl_symmetryTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -7,6 +7,8 @@ packages=(
   build-essential cmake pkg-config
   libpcl-dev libflann-dev libeigen3-dev libboost-graph-dev libvtk9-dev
   nlohmann-json3-dev libnanoflann-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
+  # Image reading and writing (pcl_symmetry/src/image): libpng and libjpeg(-turbo)
+  libpng-dev libjpeg-dev
   xvfb xauth
   # Clang and its sanitizer / libFuzzer runtimes: scripts/run_sanitized_tests.sh, run_fuzzers.sh
   clang libclang-rt-14-dev

@@ -10,4 +10,5 @@ target_sources(pcl_symmetry PRIVATE
   relief_generator.cpp
   parts_generator.cpp
   clutter_generator.cpp
+  circuit_image.cpp
   generate_scene.cpp)
