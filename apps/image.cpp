@@ -86,6 +86,10 @@ main (int argc, char** argv)
   cli.add_option ("--iterations", parameters.iterations, "RANSAC iterations of the matcher")
       ->check (CLI::Range (1, 10000))
       ->capture_default_str ();
+  cli.add_option ("--passes", parameters.passes,
+                  "Matching passes: the next runs on the corners no instance took")
+      ->check (CLI::Range (1, 100))
+      ->capture_default_str ();
   cli.add_option ("--seed", parameters.seed, "Random seed of the matcher")->capture_default_str ();
   pcl_symmetry::apps::addThreadsOption (cli, threads);
 

@@ -213,6 +213,8 @@ checkParameters (const ImageSymmetryParameters& p)
     fail ("descriptor_tolerance " + std::to_string (p.descriptor_tolerance) + " is not > 0");
   if (p.iterations < 1 || p.iterations > 10000)
     fail ("iterations " + std::to_string (p.iterations) + " is not in [1, 10000]");
+  if (p.passes < 1 || p.passes > 100)
+    fail ("passes " + std::to_string (p.passes) + " is not in [1, 100]");
   if (p.min_features < 2)
     fail ("min_features " + std::to_string (p.min_features) + " is not >= 2");
   if (p.colour_tolerance < 0 || p.colour_tolerance > 255)
@@ -265,6 +267,7 @@ ImageSymmetryDetector::detect (const RgbImage& image) const
   symmetry.parameters["allow_reflections"] = p.allow_reflections;
   symmetry.parameters["iterations"] = std::int64_t (p.iterations);
   symmetry.parameters["min_features"] = std::int64_t (p.min_features);
+  symmetry.parameters["passes"] = std::int64_t (p.passes);
   symmetry.parameters["snap_to_pixel_grid"] = p.snap_to_pixel_grid;
   symmetry.parameters["colour_tolerance"] = std::int64_t (p.colour_tolerance);
   symmetry.parameters["agreement_share"] = p.agreement_share;
@@ -310,168 +313,185 @@ ImageSymmetryDetector::detect (const RgbImage& image) const
     return result;
   }
 
-  // 2. The feature graph.
-  start = std::chrono::steady_clock::now ();
-  auto graph = std::make_shared<FeatureGraph> ();
-  try {
-    graph->buildKnn (std::move (nodes), p.graph_neighbours);
-  }
-  catch (const std::exception& e) {
-    return fail (std::string ("cannot build the feature graph: ") + e.what ());
-  }
-  result.graph_edges = graph->numEdges ();
-  symmetry.timings_ms["graph"] = msSince (start);
-
-  // 3. The matcher of the point clouds, with pixel tolerances.
-  start = std::chrono::steady_clock::now ();
-  FeatureGraphMatcher matcher;
-  matcher.setInputGraph (graph);
-  matcher.setSeed (p.seed);
-  matcher.setNumberOfThreads (p.threads);
-  matcher.setNumberOfIterations (p.iterations);
-  matcher.setAllowReflections (p.allow_reflections);
-  matcher.setPositionTolerance (p.position_tolerance / p.descriptor.radius);
-  matcher.setDescriptorTolerance (p.descriptor_tolerance);
-  matcher.setScaleTolerance (0.01); // every corner has the descriptor's radius
-  matcher.setMinFeatures (p.min_features);
-  matcher.setProgressCallback ([&cancelled] (double) { return !cancelled (); });
-  SymmetrySet matched;
-  if (!matcher.match (matched))
-    return fail (cancelled () ? "cancelled" : "the matcher did not run");
-  symmetry.timings_ms["matching"] = msSince (start);
-
-  // 4. Growing on the pixel grid, set after set.
-  start = std::chrono::steady_clock::now ();
   const auto cornerAt = [&result] (int index) {
     const HarrisCorner& c = result.corners[static_cast<std::size_t> (index)];
     return Eigen::Vector2d (c.u, c.v);
   };
   int next_instance_id = 1;
-  for (const InstanceSet& found : matched.instance_sets) {
-    if (cancelled ())
-      return fail ("cancelled");
-    if (found.instances.size () < 2)
-      continue;
-    // Motions from the first instance to each, skipping fits that left the image plane.
-    const Eigen::Matrix4d to_first = found.instances.front ().transform.inverse ();
-    std::vector<Eigen::Matrix3d> motions;
-    std::vector<const Instance*> instances;
-    for (const Instance& instance : found.instances) {
-      Eigen::Matrix3d motion;
-      if (!planarPart (instance.transform * to_first, motion))
-        continue;
-      motions.push_back (motion);
-      instances.push_back (&instance);
+  const std::vector<FeatureNode> all_nodes = std::move (nodes);
+  for (int pass = 0; pass < p.passes; ++pass) {
+    // 2. The feature graph of the corners no instance has taken yet.
+    start = std::chrono::steady_clock::now ();
+    std::vector<FeatureNode> free_nodes;
+    for (const FeatureNode& node : all_nodes) {
+      const Eigen::Vector2d at = cornerAt (node.source_index);
+      const std::size_t pixel = static_cast<std::size_t> (std::lround (at.y ())) * width +
+                                static_cast<std::size_t> (std::lround (at.x ()));
+      if (result.pixel_labels[pixel] == 0)
+        free_nodes.push_back (node);
     }
-    if (instances.size () < 2 || instances.front () != &found.instances.front ())
-      continue;
-    const std::vector<int>& reference = instances.front ()->feature_indices;
-    if (p.snap_to_pixel_grid)
-      for (std::size_t i = 1; i < instances.size (); ++i) {
-        std::vector<Eigen::Vector2d> from, to;
-        const std::vector<int>& features = instances[i]->feature_indices;
-        for (std::size_t k = 0; k < std::min (features.size (), reference.size ()); ++k)
-          if (features[k] >= 0 && reference[k] >= 0) {
-            from.push_back (cornerAt (reference[k]));
-            to.push_back (cornerAt (features[k]));
-          }
-        motions[i] = snapToPixelGrid (motions[i], from, to);
-      }
-    // Seeds: the first instance's corners, and those it lacks brought back from another.
-    std::vector<std::array<int, 2>> seeds;
-    const auto addSeed = [] (const Eigen::Vector2d& at, std::vector<std::array<int, 2>>& to) {
-      to.push_back ({static_cast<int> (std::lround (at.x ())),
-                     static_cast<int> (std::lround (at.y ()))});
-    };
-    for (std::size_t k = 0; k < reference.size (); ++k) {
-      if (reference[k] >= 0) {
-        addSeed (cornerAt (reference[k]), seeds);
+    if (free_nodes.size () < 2 * static_cast<std::size_t> (p.min_features))
+      break;
+    auto graph = std::make_shared<FeatureGraph> ();
+    try {
+      graph->buildKnn (std::move (free_nodes), p.graph_neighbours);
+    }
+    catch (const std::exception& e) {
+      return fail (std::string ("cannot build the feature graph: ") + e.what ());
+    }
+    if (pass == 0)
+      result.graph_edges = graph->numEdges ();
+    symmetry.timings_ms["graph"] += msSince (start);
+
+    // 3. The matcher of the point clouds, with pixel tolerances.
+    start = std::chrono::steady_clock::now ();
+    FeatureGraphMatcher matcher;
+    matcher.setInputGraph (graph);
+    matcher.setSeed (p.seed + static_cast<std::uint32_t> (pass));
+    matcher.setNumberOfThreads (p.threads);
+    matcher.setNumberOfIterations (p.iterations);
+    matcher.setAllowReflections (p.allow_reflections);
+    matcher.setPositionTolerance (p.position_tolerance / p.descriptor.radius);
+    matcher.setDescriptorTolerance (p.descriptor_tolerance);
+    matcher.setScaleTolerance (0.01); // every corner has the descriptor's radius
+    matcher.setMinFeatures (p.min_features);
+    matcher.setProgressCallback ([&cancelled] (double) { return !cancelled (); });
+    SymmetrySet matched;
+    if (!matcher.match (matched))
+      return fail (cancelled () ? "cancelled" : "the matcher did not run");
+    symmetry.timings_ms["matching"] += msSince (start);
+
+    // 4. Growing on the pixel grid, set after set.
+    start = std::chrono::steady_clock::now ();
+    const std::size_t sets_before = symmetry.instance_sets.size ();
+    for (const InstanceSet& found : matched.instance_sets) {
+      if (cancelled ())
+        return fail ("cancelled");
+      if (found.instances.size () < 2)
         continue;
+      // Motions from the first instance to each, skipping fits that left the image plane.
+      const Eigen::Matrix4d to_first = found.instances.front ().transform.inverse ();
+      std::vector<Eigen::Matrix3d> motions;
+      std::vector<const Instance*> instances;
+      for (const Instance& instance : found.instances) {
+        Eigen::Matrix3d motion;
+        if (!planarPart (instance.transform * to_first, motion))
+          continue;
+        motions.push_back (motion);
+        instances.push_back (&instance);
       }
-      for (std::size_t i = 1; i < instances.size (); ++i) {
-        const std::vector<int>& features = instances[i]->feature_indices;
-        if (k < features.size () && features[k] >= 0) {
-          const Eigen::Vector3d back = motions[i].inverse () *
-                                       cornerAt (features[k]).homogeneous ();
-          addSeed (back.head<2> (), seeds);
-          break;
+      if (instances.size () < 2 || instances.front () != &found.instances.front ())
+        continue;
+      const std::vector<int>& reference = instances.front ()->feature_indices;
+      if (p.snap_to_pixel_grid)
+        for (std::size_t i = 1; i < instances.size (); ++i) {
+          std::vector<Eigen::Vector2d> from, to;
+          const std::vector<int>& features = instances[i]->feature_indices;
+          for (std::size_t k = 0; k < std::min (features.size (), reference.size ()); ++k)
+            if (features[k] >= 0 && reference[k] >= 0) {
+              from.push_back (cornerAt (reference[k]));
+              to.push_back (cornerAt (features[k]));
+            }
+          motions[i] = snapToPixelGrid (motions[i], from, to);
+        }
+      // Seeds: the first instance's corners, and those it lacks brought back from another.
+      std::vector<std::array<int, 2>> seeds;
+      const auto addSeed = [] (const Eigen::Vector2d& at, std::vector<std::array<int, 2>>& to) {
+        to.push_back ({static_cast<int> (std::lround (at.x ())),
+                       static_cast<int> (std::lround (at.y ()))});
+      };
+      for (std::size_t k = 0; k < reference.size (); ++k) {
+        if (reference[k] >= 0) {
+          addSeed (cornerAt (reference[k]), seeds);
+          continue;
+        }
+        for (std::size_t i = 1; i < instances.size (); ++i) {
+          const std::vector<int>& features = instances[i]->feature_indices;
+          if (k < features.size () && features[k] >= 0) {
+            const Eigen::Vector3d back = motions[i].inverse () *
+                                         cornerAt (features[k]).homogeneous ();
+            addSeed (back.head<2> (), seeds);
+            break;
+          }
         }
       }
-    }
-    // The matcher's set may join copies of different symbols that share a small motif
-    // (the smallest building block, ch. 2.4.4): split it into groups of instances that agree
-    // beyond it. The first remaining instance and every other whose pairwise growth reaches
-    // half the best pair's form a group; the rest is split again.
-    std::vector<std::size_t> remaining (instances.size ());
-    for (std::size_t i = 0; i < remaining.size (); ++i)
-      remaining[i] = i;
-    // The pairs grow at most twice the descriptor radius from the corners: two copies whose
-    // wires happen to run alike would otherwise grow far along them and outweigh the rest.
-    const int pair_steps = static_cast<int> (std::ceil (2.0 * p.descriptor.radius));
-    while (remaining.size () >= 2) {
-      const std::size_t reference_index = remaining.front ();
-      const Eigen::Matrix3d to_reference = motions[reference_index].inverse ();
-      std::vector<std::array<int, 2>> reference_seeds;
-      for (const auto& [u, v] : seeds)
-        addSeed ((motions[reference_index] * Eigen::Vector3d (u, v, 1.0)).head<2> (),
-                 reference_seeds);
-      std::vector<std::size_t> pair_pixels (remaining.size (), 0);
-      std::size_t best = 0;
-      for (std::size_t k = 1; k < remaining.size (); ++k) {
-        const Eigen::Matrix3d relative = motions[remaining[k]] * to_reference;
-        pair_pixels[k] = growing
-                             .trial ({Eigen::Matrix3d::Identity (), relative}, reference_seeds,
-                                     pair_steps)
-                             .front ();
-        best = std::max (best, pair_pixels[k]);
-      }
-      std::vector<std::size_t> group{reference_index}, rest;
-      for (std::size_t k = 1; k < remaining.size (); ++k)
-        (best > 0 && 2 * pair_pixels[k] >= best ? group : rest).push_back (remaining[k]);
-      remaining = rest;
-      if (group.size () < 2)
-        continue;
-
-      std::vector<Eigen::Matrix3d> group_motions;
-      for (const std::size_t i : group)
-        group_motions.push_back (motions[i] * to_reference);
-      std::vector<std::vector<int>> pixels = growing.grow (group_motions, reference_seeds);
-      mergeTouchingInstances (growing, static_cast<int> (width), static_cast<int> (height),
-                              reference_seeds, group_motions, pixels, group);
-      InstanceSet set;
-      set.id = static_cast<int> (symmetry.instance_sets.size ()) + 1;
-      for (std::size_t g = 0; g < group.size (); ++g) {
-        if (pixels[g].empty ())
+      // The matcher's set may join copies of different symbols that share a small motif
+      // (the smallest building block, ch. 2.4.4): split it into groups of instances that agree
+      // beyond it. The first remaining instance and every other whose pairwise growth reaches
+      // half the best pair's form a group; the rest is split again.
+      std::vector<std::size_t> remaining (instances.size ());
+      for (std::size_t i = 0; i < remaining.size (); ++i)
+        remaining[i] = i;
+      // The pairs grow at most twice the descriptor radius from the corners: two copies whose
+      // wires happen to run alike would otherwise grow far along them and outweigh the rest.
+      const int pair_steps = static_cast<int> (std::ceil (2.0 * p.descriptor.radius));
+      while (remaining.size () >= 2) {
+        const std::size_t reference_index = remaining.front ();
+        const Eigen::Matrix3d to_reference = motions[reference_index].inverse ();
+        std::vector<std::array<int, 2>> reference_seeds;
+        for (const auto& [u, v] : seeds)
+          addSeed ((motions[reference_index] * Eigen::Vector3d (u, v, 1.0)).head<2> (),
+                   reference_seeds);
+        std::vector<std::size_t> pair_pixels (remaining.size (), 0);
+        std::size_t best = 0;
+        for (std::size_t k = 1; k < remaining.size (); ++k) {
+          const Eigen::Matrix3d relative = motions[remaining[k]] * to_reference;
+          pair_pixels[k] = growing
+                               .trial ({Eigen::Matrix3d::Identity (), relative}, reference_seeds,
+                                       pair_steps)
+                               .front ();
+          best = std::max (best, pair_pixels[k]);
+        }
+        std::vector<std::size_t> group{reference_index}, rest;
+        for (std::size_t k = 1; k < remaining.size (); ++k)
+          (best > 0 && 2 * pair_pixels[k] >= best ? group : rest).push_back (remaining[k]);
+        remaining = rest;
+        if (group.size () < 2)
           continue;
-        Instance instance;
-        instance.id = next_instance_id + static_cast<int> (set.instances.size ());
-        instance.transform = embed (group_motions[g]);
-        instance.score = instances[group[g]]->score;
-        instance.point_indices = pixels[g];
-        instance.num_points = pixels[g].size ();
-        instance.feature_indices = instances[group[g]]->feature_indices;
-        set.instances.push_back (std::move (instance));
+
+        std::vector<Eigen::Matrix3d> group_motions;
+        for (const std::size_t i : group)
+          group_motions.push_back (motions[i] * to_reference);
+        std::vector<std::vector<int>> pixels = growing.grow (group_motions, reference_seeds);
+        mergeTouchingInstances (growing, static_cast<int> (width), static_cast<int> (height),
+                                reference_seeds, group_motions, pixels, group);
+        InstanceSet set;
+        set.id = static_cast<int> (symmetry.instance_sets.size ()) + 1;
+        for (std::size_t g = 0; g < group.size (); ++g) {
+          if (pixels[g].empty ())
+            continue;
+          Instance instance;
+          instance.id = next_instance_id + static_cast<int> (set.instances.size ());
+          instance.transform = embed (group_motions[g]);
+          instance.score = instances[group[g]]->score;
+          instance.point_indices = pixels[g];
+          instance.num_points = pixels[g].size ();
+          instance.feature_indices = instances[group[g]]->feature_indices;
+          set.instances.push_back (std::move (instance));
+        }
+        if (set.instances.size () < 2)
+          continue;
+        // The first kept instance is the reference (identity); the others relative to it.
+        const Eigen::Matrix4d first_inverse = set.instances.front ().transform.inverse ();
+        for (Instance& instance : set.instances) {
+          instance.transform = instance.transform * first_inverse;
+          Eigen::Matrix3d motion; // exact again after the products, when snapped
+          if (p.snap_to_pixel_grid && planarPart (instance.transform, motion))
+            instance.transform = embed (snapToPixelGrid (motion, {}, {}));
+        }
+        set.instances.front ().transform = Eigen::Matrix4d::Identity ();
+        for (const Instance& instance : set.instances)
+          for (const int pixel : instance.point_indices)
+            result.pixel_labels[static_cast<std::size_t> (pixel)] =
+                static_cast<std::uint32_t> (instance.id);
+        next_instance_id += static_cast<int> (set.instances.size ());
+        symmetry.instance_sets.push_back (std::move (set));
       }
-      if (set.instances.size () < 2)
-        continue;
-      // The first kept instance is the reference (identity); the others relative to it.
-      const Eigen::Matrix4d first_inverse = set.instances.front ().transform.inverse ();
-      for (Instance& instance : set.instances) {
-        instance.transform = instance.transform * first_inverse;
-        Eigen::Matrix3d motion; // exact again after the products, when snapped
-        if (p.snap_to_pixel_grid && planarPart (instance.transform, motion))
-          instance.transform = embed (snapToPixelGrid (motion, {}, {}));
-      }
-      set.instances.front ().transform = Eigen::Matrix4d::Identity ();
-      for (const Instance& instance : set.instances)
-        for (const int pixel : instance.point_indices)
-          result.pixel_labels[static_cast<std::size_t> (pixel)] =
-              static_cast<std::uint32_t> (instance.id);
-      next_instance_id += static_cast<int> (set.instances.size ());
-      symmetry.instance_sets.push_back (std::move (set));
     }
+    symmetry.timings_ms["growing"] += msSince (start);
+    if (symmetry.instance_sets.size () == sets_before)
+      break; // this pass grew nothing: the next would match the same corners
   }
-  symmetry.timings_ms["growing"] = msSince (start);
   result.success = true;
   return result;
 }
