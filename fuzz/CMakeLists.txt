@@ -33,6 +33,7 @@ add_library(pcl_symmetry_parsers STATIC
   ${_lib}/common/symmetry_set.cpp
   ${_lib}/detection/detection_parameters.cpp
   ${_lib}/segmentation/region_growing_parameters.cpp
+  ${_lib}/image/image_io.cpp
   ${PROJECT_SOURCE_DIR}/filters/src/psym_format.cpp)
 target_include_directories(pcl_symmetry_parsers PUBLIC
   ${PROJECT_SOURCE_DIR}/pcl_symmetry/include
@@ -40,9 +41,13 @@ target_include_directories(pcl_symmetry_parsers PUBLIC
   ${PROJECT_SOURCE_DIR}/filters/include
   ${PROJECT_BINARY_DIR}/filters/include)
 target_include_directories(pcl_symmetry_parsers SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
+# image_io.cpp decodes with libpng and libjpeg, linked uninstrumented (their code is not
+# fuzzed, our callbacks and checks around them are).
+find_package(PNG REQUIRED)
+find_package(JPEG REQUIRED)
 target_link_libraries(pcl_symmetry_parsers
   PUBLIC pcl_common pcl_io Eigen3::Eigen Boost::headers
-  PRIVATE nlohmann_json::nlohmann_json)
+  PRIVATE nlohmann_json::nlohmann_json PNG::PNG JPEG::JPEG)
 target_compile_options(pcl_symmetry_parsers PRIVATE -fsanitize=fuzzer-no-link)
 pcl_symmetry_sanitize(pcl_symmetry_parsers)
 pcl_symmetry_set_warnings(pcl_symmetry_parsers)
@@ -50,7 +55,7 @@ pcl_symmetry_set_warnings(pcl_symmetry_parsers)
 add_custom_target(pcl_symmetry_fuzzers)
 
 # fuzz_<name>: one harness, fuzz/fuzz_<name>.cpp, seeds in fuzz/corpus/<name>/.
-foreach(_name xyz off obj stl ply pcd symmetry_json detection_config psym)
+foreach(_name xyz off obj stl ply pcd symmetry_json detection_config psym png jpeg)
   add_executable(fuzz_${_name} fuzz_${_name}.cpp)
   target_link_libraries(fuzz_${_name} PRIVATE pcl_symmetry_parsers)
   target_compile_options(fuzz_${_name} PRIVATE -fsanitize=fuzzer)

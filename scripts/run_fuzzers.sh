@@ -18,7 +18,7 @@ jobs=${FUZZ_JOBS:-2}
 artifacts=${FUZZ_ARTIFACTS:-$build_dir/fuzz-artifacts}
 harnesses=("$@")
 if [ ${#harnesses[@]} -eq 0 ]; then
-  harnesses=(xyz off obj stl ply pcd symmetry_json detection_config psym)
+  harnesses=(xyz off obj stl ply pcd symmetry_json detection_config psym png jpeg)
 fi
 
 FUZZ_BUILD_DIR="$build_dir" bash scripts/run_sanitized_tests.sh --build-only

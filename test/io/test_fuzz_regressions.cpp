@@ -5,6 +5,7 @@
 
 #include <pcl_symmetry/common/errors.h>
 #include <pcl_symmetry/filters/psym_format.h>
+#include <pcl_symmetry/image/image_io.h>
 #include <pcl_symmetry/io/detection_config.h>
 #include <pcl_symmetry/io/scan_io.h>
 #include <pcl_symmetry/io/symmetry_json.h>
@@ -119,5 +120,19 @@ TEST (FuzzRegressions, Psym)
 {
   expectReturnOrInputError ("psym", "data.psym", [] (const std::string& bytes) {
     pcl_symmetry::decodePsym (bytes, "data.psym");
+  });
+}
+
+TEST (FuzzRegressions, Png)
+{
+  expectReturnOrInputError ("png", "fuzz.png", [] (const std::string& bytes) {
+    pcl_symmetry::readImageFromMemory (bytes, ".png", "fuzz.png");
+  });
+}
+
+TEST (FuzzRegressions, Jpeg)
+{
+  expectReturnOrInputError ("jpeg", "fuzz.jpg", [] (const std::string& bytes) {
+    pcl_symmetry::readImageFromMemory (bytes, ".jpg", "fuzz.jpg");
   });
 }

@@ -137,13 +137,49 @@ bigEndian32 (const std::string& bytes, std::size_t at)
 }
 
 /** Look at the IHDR chunk before libpng does, for clear messages on a zero or huge size (libpng
-  * says only "Invalid IHDR data"). Files too short to hold IHDR are left to libpng. */
+  * says only "Invalid IHDR data"), and at every chunk's length: libpng allocates what a chunk
+  * claims before reading it, so a 41-byte file with an sCAL chunk of 2^31 - 2 bytes cost 2 GiB
+  * (found by fuzz/fuzz_png; png_set_chunk_malloc_max does not stop it in libpng 1.6.39).
+  * Files too short to hold IHDR, and the end of a file cut at a chunk boundary, are left to
+  * libpng. */
 void
 checkPngHeader (const std::string& bytes, const std::string& source)
 {
   if (bytes.size () < 8 + 8 + 13 || bytes.compare (12, 4, "IHDR") != 0)
     return;
-  checkDimensions (source, "PNG", bigEndian32 (bytes, 16), bigEndian32 (bytes, 20));
+  const std::uint64_t width = bigEndian32 (bytes, 16), height = bigEndian32 (bytes, 20);
+  checkDimensions (source, "PNG", width, height);
+  std::uint64_t image_data = 0; // bytes of the IDAT chunks
+  for (std::size_t at = 8; at + 8 <= bytes.size ();)
+  {
+    const std::uint32_t length = bigEndian32 (bytes, at);
+    const std::string type = bytes.substr (at + 4, 4);
+    const bool printable = std::all_of (type.begin (), type.end (), [] (char c) {
+      return std::isalpha (static_cast<unsigned char> (c)) != 0;
+    });
+    const std::string name = printable ? "'" + type + "'" : "at byte " + std::to_string (at);
+    const std::size_t left = bytes.size () - at - 8;
+    if (length > 0x7fffffffu || std::size_t (length) + 4 > left)
+      throw InputError (source + ": truncated PNG file (chunk " + name + " claims " +
+                        std::to_string (length) + " bytes, " +
+                        std::to_string (left < 4 ? 0 : left - 4) + " are left)");
+    if (type == "IDAT")
+      image_data += length;
+    if (type == "IEND")
+      break;
+    at += std::size_t (length) + 12;
+  }
+  // Deflate expands at most ~1032 times, and the image is allocated before it is read: a few
+  // bytes claiming 16384 x 16384 pixels must not cost a gigabyte. The raw size: bits per
+  // pixel = bit depth x channels of the colour type, plus a filter byte a row.
+  const unsigned depth = static_cast<unsigned char> (bytes[24]);
+  const unsigned colour_type = static_cast<unsigned char> (bytes[25]);
+  const unsigned channels = colour_type == 2 ? 3 : colour_type == 4 ? 2 : colour_type == 6 ? 4 : 1;
+  const std::uint64_t raw_bytes = (width * depth * channels + 7) / 8 * height + height;
+  if (raw_bytes > 1100 * image_data + 1024 * 1024)
+    throw InputError (source + ": corrupt PNG file (" + std::to_string (image_data) +
+                      " bytes of image data cannot hold " + std::to_string (width) + " x " +
+                      std::to_string (height) + " pixels)");
 }
 
 // ---------------------------------------------------------------------------------- PNG in
@@ -551,6 +587,13 @@ decodeJpeg (const std::string& bytes, const std::string& source)
   if (!readJpegHeader (job, bytes))
     throwJpegError (job, source);
   checkDimensions (source, "JPEG", job.cinfo.image_width, job.cinfo.image_height);
+  // Huffman-coded 8 x 8 blocks take at least a few bits each, so a JPEG holds at most a few
+  // hundred pixels a byte; the image is allocated before the data is read.
+  const std::uint64_t pixels = std::uint64_t (job.cinfo.image_width) * job.cinfo.image_height;
+  if (pixels > 1024 * std::uint64_t (bytes.size ()) + 1024 * 1024)
+    throw InputError (source + ": truncated JPEG file (" + std::to_string (bytes.size ()) +
+                      " bytes cannot hold " + std::to_string (job.cinfo.image_width) + " x " +
+                      std::to_string (job.cinfo.image_height) + " pixels)");
   switch (job.cinfo.jpeg_color_space)
   {
   case JCS_GRAYSCALE:
