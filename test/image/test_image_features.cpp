@@ -157,3 +157,22 @@ TEST (ColourRingHistogram, PixelsOutsideTheImageDoNotCountAndParametersAreChecke
   p.bins_per_channel = 1;
   EXPECT_THROW (colourRingHistogram (image, 5, 5, p), ParameterError);
 }
+
+TEST (HarrisCorners, CornersOnTheBorderStayInsideTheImage)
+{
+  // Random grey values up to the border: its maxima's parabolas reach past the last pixel.
+  RgbImage image = test::whiteImage (37, 23);
+  std::uint32_t state = 12345;
+  for (pcl::RGB& c : image) {
+    state = state * 1664525u + 1013904223u;
+    c.r = c.g = c.b = static_cast<std::uint8_t> (state >> 24);
+  }
+  const std::vector<HarrisCorner> corners = detectHarrisCorners (image);
+  ASSERT_FALSE (corners.empty ());
+  for (const HarrisCorner& c : corners) {
+    EXPECT_GE (c.u, 0.0);
+    EXPECT_LE (c.u, 36.0);
+    EXPECT_GE (c.v, 0.0);
+    EXPECT_LE (c.v, 22.0);
+  }
+}

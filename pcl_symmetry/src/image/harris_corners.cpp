@@ -165,8 +165,13 @@ detectHarrisCorners (const RgbImage& image, const HarrisParameters& parameters)
       if (!maximum)
         continue;
       HarrisCorner corner;
-      corner.u = u + parabolaVertex (response.at (u - 1, v), here, response.at (u + 1, v));
-      corner.v = v + parabolaVertex (response.at (u, v - 1), here, response.at (u, v + 1));
+      // Kept inside the image: rounded, a corner must name one of its pixels.
+      corner.u = std::clamp (
+          u + parabolaVertex (response.at (u - 1, v), here, response.at (u + 1, v)), 0.0,
+          width - 1.0);
+      corner.v = std::clamp (
+          v + parabolaVertex (response.at (u, v - 1), here, response.at (u, v + 1)), 0.0,
+          height - 1.0);
       corner.response = here;
       corners.push_back (corner);
     }

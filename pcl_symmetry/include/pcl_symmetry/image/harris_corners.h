@@ -26,8 +26,8 @@ struct PCL_SYMMETRY_EXPORT HarrisParameters
   int suppression_radius = 2;
 };
 
-/** \brief A corner: sub-pixel position (u = column, v = row, pixel centres at integers) and
-  * its Harris response. */
+/** \brief A corner: sub-pixel position (u = column, v = row, pixel centres at integers; within
+  * [0, width - 1] x [0, height - 1]) and its Harris response. */
 struct HarrisCorner
 {
   double u = 0.0;

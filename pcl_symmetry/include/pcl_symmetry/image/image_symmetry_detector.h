@@ -61,8 +61,9 @@ struct PCL_SYMMETRY_EXPORT ImageSymmetryParameters
     * is the drawn symbol and a margin, not the empty paper around it; negative: no limit (the
     * thesis' plain growing, which fills the background up to the next disagreement). */
   int background_margin = 2;
-  /** Smallest instance after growing, in pixels (default 16). */
-  std::size_t min_instance_pixels = 16;
+  /** Smallest instance after growing, in pixels (default 64, an 8 x 8 block: on pure noise,
+    * colours within colour_tolerance agree by chance over a few dozen connected pixels). */
+  std::size_t min_instance_pixels = 64;
   std::uint32_t seed = 1;
   /** Threads of the matcher (0 = OpenMP's default). */
   unsigned threads = 0;

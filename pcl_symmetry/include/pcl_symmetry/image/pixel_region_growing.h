@@ -22,7 +22,7 @@ struct PCL_SYMMETRY_EXPORT PixelGrowingParameters
   int colour_tolerance = 40;
   double agreement_share = 0.8;
   int background_margin = 2;
-  std::size_t min_instance_pixels = 16;
+  std::size_t min_instance_pixels = 64;
 };
 
 /** \brief Grows instance sets over the pixels of one image; pixels taken by one set are not
