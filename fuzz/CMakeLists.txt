@@ -18,6 +18,7 @@ add_library(pcl_symmetry_parsers STATIC
   ${_lib}/io/readers/make_scan.cpp
   ${_lib}/io/readers/recentre.cpp
   ${_lib}/io/readers/text_parsing.cpp
+  ${_lib}/io/readers/to_lower.cpp
   ${_lib}/io/readers/xyz_reader.cpp
   ${_lib}/io/readers/off_reader.cpp
   ${_lib}/io/readers/obj_reader.cpp
@@ -34,6 +35,11 @@ add_library(pcl_symmetry_parsers STATIC
   ${_lib}/detection/detection_parameters.cpp
   ${_lib}/segmentation/region_growing_parameters.cpp
   ${_lib}/image/image_io.cpp
+  ${_lib}/image/image_codec.cpp
+  ${_lib}/image/png_header_check.cpp
+  ${_lib}/image/png_reader.cpp
+  ${_lib}/image/jpeg_reader.cpp
+  ${_lib}/image/png_writer.cpp
   ${PROJECT_SOURCE_DIR}/filters/src/psym_format.cpp)
 target_include_directories(pcl_symmetry_parsers PUBLIC
   ${PROJECT_SOURCE_DIR}/pcl_symmetry/include
@@ -41,8 +47,9 @@ target_include_directories(pcl_symmetry_parsers PUBLIC
   ${PROJECT_SOURCE_DIR}/filters/include
   ${PROJECT_BINARY_DIR}/filters/include)
 target_include_directories(pcl_symmetry_parsers SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
-# image_io.cpp decodes with libpng and libjpeg, linked uninstrumented (their code is not
-# fuzzed, our callbacks and checks around them are).
+# The image readers and writer (image_io.cpp and the files beside it) work with libpng and
+# libjpeg, linked uninstrumented (their code is not fuzzed, our callbacks and checks around
+# them are).
 find_package(PNG REQUIRED)
 find_package(JPEG REQUIRED)
 target_link_libraries(pcl_symmetry_parsers

@@ -12,53 +12,10 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <exception>
+#include <cstring>
 #include <string>
 
 namespace {
-
-/** The result's documented shape: organised, width * height pixels, within kMaxImagePixels. */
-void
-checkImage (const pcl_symmetry::RgbImage& image)
-{
-  if (image.width == 0 || image.height == 0)
-    pcl_symmetry::fuzz::fail ("an image with zero width or height was returned");
-  if (static_cast<std::uint64_t> (image.width) * image.height != image.size ())
-    pcl_symmetry::fuzz::fail ("width x height != number of pixels");
-  if (image.size () > pcl_symmetry::kMaxImagePixels)
-    pcl_symmetry::fuzz::fail ("more than kMaxImagePixels pixels were returned");
-  if (!image.is_dense)
-    pcl_symmetry::fuzz::fail ("is_dense is false");
-}
-
-/** encodePng (image) read back must give the same r, g, b. */
-void
-checkRoundTrip (const pcl_symmetry::RgbImage& image)
-{
-  std::string encoded;
-  pcl_symmetry::RgbImage again;
-  try
-  {
-    encoded = pcl_symmetry::encodePng (image);
-    again = pcl_symmetry::readImageFromMemory (encoded, ".png", "encoded.png");
-  }
-  catch (const std::exception& e)
-  {
-    pcl_symmetry::fuzz::fail (std::string ("encodePng / reading its output failed: ") + e.what ());
-  }
-  if (again.width != image.width || again.height != image.height || again.size () != image.size ())
-    pcl_symmetry::fuzz::fail ("encodePng's output reads back with another size");
-  for (std::size_t i = 0; i < image.size (); ++i)
-  {
-    const pcl::RGB& a = image[i];
-    const pcl::RGB& b = again[i];
-    if (a.r != b.r || a.g != b.g || a.b != b.b)
-      pcl_symmetry::fuzz::fail ("encodePng's output reads back with other pixels (pixel " +
-                                std::to_string (i) + ")");
-    if (b.a != 255)
-      pcl_symmetry::fuzz::fail ("encodePng's output (RGB) reads back with alpha != 255");
-  }
-}
 
 /** IHDR of a 16-bit grey PNG: bit depth 16 and colour type 0 at bytes 24 and 25. */
 bool
@@ -109,21 +66,9 @@ LLVMFuzzerTestOneInput (const std::uint8_t* data, std::size_t size)
   const std::string source = "fuzz.png";
   const std::string bytes (reinterpret_cast<const char*> (data), size);
   pcl_symmetry::RgbImage image;
-  bool read = false;
-  try
-  {
-    image = pcl_symmetry::readImageFromMemory (bytes, ".png", source);
-    read = true;
-  }
-  catch (const pcl_symmetry::InputError& e)
-  {
-    pcl_symmetry::fuzz::checkInputError (e, source);
-  }
+  const bool read = pcl_symmetry::fuzz::readImageChecked (bytes, ".png", source, image);
   if (read)
-  {
-    checkImage (image);
-    checkRoundTrip (image);
-  }
+    pcl_symmetry::fuzz::checkPngRoundTrip (image);
   if (saysGrey16 (data, size))
     checkGrey16 (data, size, read ? &image : nullptr);
   return (0);

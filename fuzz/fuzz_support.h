@@ -3,15 +3,18 @@
 /** \file fuzz_support.h  What every harness of fuzz/ shares: the documented behaviour of a
   * reader on any input is a result or an InputError with a one-line message that starts with
   * the file name. Anything else (another exception, a crash, a sanitizer report, a broken
-  * result) is a finding: the helpers abort, and libFuzzer keeps the input. */
+  * result) is a finding: the helpers abort, and libFuzzer keeps the input. The image harnesses
+  * (fuzz_png, fuzz_jpeg) share readImageChecked () and checkPngRoundTrip (). */
 
 #include <pcl_symmetry/common/errors.h>
+#include <pcl_symmetry/image/image_io.h>
 #include <pcl_symmetry/io/scan.h>
 
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <exception>
 #include <fstream>
 #include <string>
 
@@ -59,6 +62,62 @@ checkScan (const Scan& scan)
     for (const auto index : polygon.vertices)
       if (index < 0 || static_cast<std::size_t> (index) >= n)
         fail ("a polygon index out of range");
+  }
+}
+
+/** \brief readImageFromMemory (\a bytes, \a extension, \a source) into \a image, and check
+  * what it documents of the result: organised, width * height pixels, within kMaxImagePixels,
+  * is_dense. \return false when it threw an InputError (its message checked). */
+inline bool
+readImageChecked (const std::string& bytes, const std::string& extension,
+                  const std::string& source, RgbImage& image)
+{
+  try
+  {
+    image = readImageFromMemory (bytes, extension, source);
+  }
+  catch (const InputError& e)
+  {
+    checkInputError (e, source);
+    return (false);
+  }
+  if (image.width == 0 || image.height == 0)
+    fail ("an image with zero width or height was returned");
+  if (static_cast<std::uint64_t> (image.width) * image.height != image.size ())
+    fail ("width x height != number of pixels");
+  if (image.size () > kMaxImagePixels)
+    fail ("more than kMaxImagePixels pixels were returned");
+  if (!image.is_dense)
+    fail ("is_dense is false");
+  return (true);
+}
+
+/** \brief Check that encodePng (\a image) reads back to the same r, g, b, with alpha 255
+  * (encodePng writes RGB: alpha is dropped). */
+inline void
+checkPngRoundTrip (const RgbImage& image)
+{
+  std::string encoded;
+  RgbImage again;
+  try
+  {
+    encoded = encodePng (image);
+    again = readImageFromMemory (encoded, ".png", "encoded.png");
+  }
+  catch (const std::exception& e)
+  {
+    fail (std::string ("encodePng / reading its output failed: ") + e.what ());
+  }
+  if (again.width != image.width || again.height != image.height || again.size () != image.size ())
+    fail ("encodePng's output reads back with another size");
+  for (std::size_t i = 0; i < image.size (); ++i)
+  {
+    const pcl::RGB& a = image[i];
+    const pcl::RGB& b = again[i];
+    if (a.r != b.r || a.g != b.g || a.b != b.b)
+      fail ("encodePng's output reads back with other pixels (pixel " + std::to_string (i) + ")");
+    if (b.a != 255)
+      fail ("encodePng's output (RGB) reads back with alpha != 255");
   }
 }
 

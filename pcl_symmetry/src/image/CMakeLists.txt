@@ -5,6 +5,11 @@ find_package(PNG REQUIRED)
 find_package(JPEG REQUIRED)
 target_sources(pcl_symmetry PRIVATE
   image_io.cpp
+  image_codec.cpp
+  png_header_check.cpp
+  png_reader.cpp
+  jpeg_reader.cpp
+  png_writer.cpp
   harris_corners.cpp
   colour_histogram.cpp
   pixel_region_growing.cpp

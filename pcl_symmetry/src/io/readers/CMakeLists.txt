@@ -8,6 +8,7 @@ target_sources(pcl_symmetry PRIVATE
   make_scan.cpp
   recentre.cpp
   text_parsing.cpp
+  to_lower.cpp
   xyz_reader.cpp
   off_reader.cpp
   obj_reader.cpp

@@ -6,12 +6,11 @@
 #include "off_reader.h"
 #include "pcl_format_reader.h"
 #include "stl_reader.h"
+#include "to_lower.h"
 #include "xyz_reader.h"
 
 #include <pcl_symmetry/common/errors.h>
 
-#include <algorithm>
-#include <cctype>
 #include <filesystem>
 
 namespace pcl_symmetry {
@@ -29,18 +28,10 @@ enum class Format
   unknown
 };
 
-std::string
-toLower (std::string text)
-{
-  std::transform (text.begin (), text.end (), text.begin (),
-                  [] (unsigned char c) { return (static_cast<char> (std::tolower (c))); });
-  return (text);
-}
-
 Format
 formatOf (const std::string& extension)
 {
-  const std::string e = toLower (extension);
+  const std::string e = detail::toLower (extension);
   if (e == ".pcd")
     return (Format::pcd);
   if (e == ".ply")
@@ -140,7 +131,7 @@ readScanFromMemory (const std::string& bytes, const std::string& extension,
   if (format == Format::unknown)
     throwUnknownExtension (source_name, extension);
   if (format == Format::pcd || format == Format::ply)
-    throw InputError (source_name + ": " + toLower (extension) +
+    throw InputError (source_name + ": " + detail::toLower (extension) +
                       " cannot be parsed from memory, only .xyz .txt .asc .pts .off .obj .stl");
   if (bytes.empty ())
     throw InputError (source_name + ": empty file");
