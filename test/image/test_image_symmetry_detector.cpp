@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
 #include <random>
 #include <set>
 
@@ -45,6 +46,35 @@ ImageInstanceScore
 score (const CircuitImage& scene, const ImageSymmetryResult& result)
 {
   return evaluateImageInstances (scene, result.pixel_labels, setsOfInstances (result.symmetry));
+}
+
+/** The motion of pixel coordinates from the symbol's bitmap to \a stamp in the image. */
+Eigen::Matrix3d
+stampMotion (const CircuitStamp& stamp)
+{
+  const auto o = stamp.toImage (0, 0), x = stamp.toImage (1, 0), y = stamp.toImage (0, 1);
+  Eigen::Matrix3d m = Eigen::Matrix3d::Identity ();
+  m << double (x[0]) - o[0], double (y[0]) - o[0], o[0], double (x[1]) - o[1],
+      double (y[1]) - o[1], o[1], 0, 0, 1;
+  return m;
+}
+
+/** The stamp (index + 1) most of \a instance's pixels are ink of, 0 for none. */
+std::uint32_t
+stampOf (const CircuitImage& scene, const Instance& instance)
+{
+  std::map<std::uint32_t, std::size_t> votes;
+  for (const int p : instance.point_indices)
+    if (const std::uint32_t stamp = scene.stamp_of_pixel[static_cast<std::size_t> (p)])
+      ++votes[stamp];
+  std::uint32_t best = 0;
+  std::size_t best_votes = 0;
+  for (const auto& [stamp, count] : votes)
+    if (count > best_votes) {
+      best = stamp;
+      best_votes = count;
+    }
+  return best;
 }
 
 } // namespace
@@ -110,6 +140,44 @@ TEST (ImageSymmetryDetector, TransformsMapTheFirstInstanceOntoTheOthersExactly)
   }
   EXPECT_GT (checked, 100u);
   EXPECT_GE (static_cast<double> (agreeing) / checked, 0.97);
+}
+
+TEST (ImageSymmetryDetector, NearlySymmetricSymbolsGetTheirTrueMotions)
+{
+  // The resistor's zigzag is nearly symmetric: mirrored, it is itself shifted by a pixel, and
+  // shifted by one tooth (8 pixels) most of it lands on itself. Constellations of its corners
+  // fit such wrong motions as well as the true one, which refinement on the pixels finds. On
+  // these seeds the matcher's motions were wrong by a mirror or a tooth before that.
+  for (const std::uint32_t seed : {4u, 11u, 12u}) {
+    SCOPED_TRACE ("seed " + std::to_string (seed));
+    CircuitImageParameters parameters;
+    parameters.seed = seed;
+    const CircuitImage scene = generateCircuitImage (parameters);
+    const ImageSymmetryResult result = detectOn (scene.image);
+    ASSERT_TRUE (result.success) << result.error;
+    std::set<std::uint32_t> stamps;
+    for (const InstanceSet& set : result.symmetry.instance_sets) {
+      const std::uint32_t first = stampOf (scene, set.instances.front ());
+      if (first == 0)
+        continue; // repeated wiring
+      const Eigen::Matrix3d from_first = stampMotion (scene.stamps[first - 1]).inverse ();
+      for (const Instance& instance : set.instances) {
+        const std::uint32_t stamp = stampOf (scene, instance);
+        if (stamp == 0 || scene.stamps[stamp - 1].symbol != scene.stamps[first - 1].symbol)
+          continue; // repeated wiring, not a symbol
+        stamps.insert (stamp);
+        const Eigen::Matrix3d truth = stampMotion (scene.stamps[stamp - 1]) * from_first;
+        Eigen::Matrix3d found = Eigen::Matrix3d::Identity ();
+        found.topLeftCorner<2, 2> () = instance.transform.topLeftCorner<2, 2> ();
+        found.block<2, 1> (0, 2) = instance.transform.block<2, 1> (0, 3);
+        EXPECT_LT ((found - truth).cwiseAbs ().maxCoeff (), 1e-9)
+            << "instance " << instance.id << " on stamp " << stamp << ":\n"
+            << found << "\ntrue:\n"
+            << truth;
+      }
+    }
+    EXPECT_GE (10 * stamps.size (), 9 * scene.stamps.size ()) << "90 % of the stamps in an instance";
+  }
 }
 
 TEST (ImageSymmetryDetector, WithoutReflectionsNoInstanceIsMirrored)
@@ -212,6 +280,47 @@ TEST (PixelRegionGrowing, GrowsAllInstancesTogetherAndStopsWhereTheyDiffer)
   // Those pixels are taken: growing again finds nothing.
   const auto again = growing.grow ({Eigen::Matrix3d::Identity (), shift}, {{{3, 4}}});
   EXPECT_TRUE (again[0].empty () && again[1].empty ());
+}
+
+TEST (PixelRegionGrowing, AgreementOfAMotionCountsTheInkItMapsOntoLikeInk)
+{
+  // An L of 7 ink pixels and its copy 20 pixels to the right; a grey dot beside the copy.
+  RgbImage image = test::whiteImage (40, 12);
+  test::fillRect (image, 2, 2, 3, 7, 0, 0, 0); // the bar, (2, 2) - (2, 6)
+  test::fillRect (image, 3, 6, 5, 7, 0, 0, 0); // the foot, (3, 6) and (4, 6)
+  test::fillRect (image, 22, 2, 23, 7, 0, 0, 0);
+  test::fillRect (image, 23, 6, 25, 7, 0, 0, 0);
+  test::fillRect (image, 26, 3, 27, 4, 128, 128, 128);
+  PixelRegionGrowing growing (image, PixelGrowingParameters ());
+  std::vector<int> box; // the L's box and a margin of 2
+  for (int v = 0; v <= 8; ++v)
+    for (int u = 0; u <= 6; ++u)
+      box.push_back (v * 40 + u);
+  const auto shifted = [] (double du, double dv) {
+    Eigen::Matrix3d m = Eigen::Matrix3d::Identity ();
+    m (0, 2) = du;
+    m (1, 2) = dv;
+    return m;
+  };
+  Eigen::Matrix3d mirror = Eigen::Matrix3d::Identity (); // u -> 8 - u: the L mirrored in place
+  mirror (0, 0) = -1.0;
+  mirror (0, 2) = 8.0;
+  const std::vector<long> scores =
+      growing.agreements ({Eigen::Matrix3d::Identity (), shifted (20, 0), shifted (21, 0),
+                           shifted (20, 1), mirror, shifted (-10, 0)},
+                          box);
+  EXPECT_EQ (scores[0], 7) << "the identity: every ink pixel";
+  EXPECT_EQ (scores[1], 7 - 1) << "the copy, and the grey dot on background";
+  // One pixel right: 2 of the L's pixels land on ink, 5 do not; 5 + 1 ink pixels of the copy
+  // and the dot are under background.
+  EXPECT_EQ (scores[2], 2 - 5 - 6);
+  // One pixel down: the bar's top 4 pixels agree, 3 do not; 4 of the copy and the dot's ink is
+  // under background.
+  EXPECT_EQ (scores[3], 4 - 3 - 4);
+  // Mirrored in place: only the foot's middle pixel agrees; 6 ink pixels land on background
+  // and 6 are under it.
+  EXPECT_EQ (scores[4], 1 - 6 - 6);
+  EXPECT_EQ (scores[5], -7) << "outside the image: every ink pixel disagrees";
 }
 
 TEST (PixelRegionGrowing, BackgroundJoinsOnlyWithinTheMargin)

@@ -13,6 +13,7 @@ target_sources(pcl_symmetry PRIVATE
   harris_corners.cpp
   colour_histogram.cpp
   pixel_region_growing.cpp
+  pixel_grid_motion.cpp
   image_symmetry_detector.cpp
   image_output.cpp)
 # Linked here: the imported targets exist in this directory's scope.

@@ -1,3 +1,5 @@
+#include "pixel_grid_motion.h"
+
 #include <pcl_symmetry/common/errors.h>
 #include <pcl_symmetry/graph/feature_graph.h>
 #include <pcl_symmetry/image/image_symmetry_detector.h>
@@ -16,6 +18,10 @@
 namespace pcl_symmetry {
 
 namespace {
+
+using detail::pixelsNearSeeds;
+using detail::refineOnPixelGrid;
+using detail::snapToPixelGrid;
 
 double
 msSince (std::chrono::steady_clock::time_point start)
@@ -46,39 +52,65 @@ embed (const Eigen::Matrix3d& motion)
   return transform;
 }
 
-/** \a motion snapped to the nearest motion of the pixel grid (a quarter turn, possibly
-  * mirrored, and a whole-pixel shift) when its rotation is within 5 degrees of one: a copy of
-  * a pixel image under such a turn maps pixel centres onto pixel centres, so the translation,
-  * refitted on the corner pairs (\a from -> \a to) under the snapped turn, is rounded. */
-Eigen::Matrix3d
-snapToPixelGrid (const Eigen::Matrix3d& motion, const std::vector<Eigen::Vector2d>& from,
-                 const std::vector<Eigen::Vector2d>& to)
+/** The centroids of the \a corners that the instances \a from and \a to both have (their
+  * feature_indices, -1 where missing), in \a centre and \a target; unchanged when they have
+  * none in common. */
+void
+matchedCentroids (const std::vector<HarrisCorner>& corners, const std::vector<int>& from,
+                  const std::vector<int>& to, Eigen::Vector2d& centre, Eigen::Vector2d& target)
 {
-  const Eigen::Matrix2d r = motion.topLeftCorner<2, 2> ();
-  const double tolerance = std::sin (5.0 * M_PI / 180.0);
-  for (int turns = 0; turns < 4; ++turns)
-    for (int mirrored = 0; mirrored < 2; ++mirrored) {
-      const double c[4] = {1, 0, -1, 0}, s[4] = {0, 1, 0, -1};
-      Eigen::Matrix2d g;
-      g << c[turns], -s[turns], s[turns], c[turns];
-      if (mirrored)
-        g = g * Eigen::Vector2d (-1.0, 1.0).asDiagonal ();
-      if ((r - g).cwiseAbs ().maxCoeff () > tolerance)
-        continue;
-      Eigen::Vector2d t = motion.block<2, 1> (0, 2);
-      if (!from.empty ()) {
-        t.setZero ();
-        for (std::size_t i = 0; i < from.size (); ++i)
-          t += to[i] - g * from[i];
-        t /= static_cast<double> (from.size ());
-      }
-      t = t.array ().round ();
-      Eigen::Matrix3d snapped = Eigen::Matrix3d::Identity ();
-      snapped.topLeftCorner<2, 2> () = g;
-      snapped.block<2, 1> (0, 2) = t;
-      return snapped;
+  Eigen::Vector2d a = Eigen::Vector2d::Zero (), b = a;
+  int pairs = 0;
+  for (std::size_t f = 0; f < std::min (from.size (), to.size ()); ++f)
+    if (from[f] >= 0 && to[f] >= 0) {
+      const HarrisCorner& p = corners[static_cast<std::size_t> (from[f])];
+      const HarrisCorner& q = corners[static_cast<std::size_t> (to[f])];
+      a += Eigen::Vector2d (p.u, p.v);
+      b += Eigen::Vector2d (q.u, q.v);
+      ++pairs;
     }
-  return motion;
+  if (pairs == 0)
+    return;
+  centre = a / pairs;
+  target = b / pairs;
+}
+
+/** Once grown, the reference instance holds its symbol without the clutter around its corners
+  * (wires that pass by) that may have decided close calls between nearly symmetric motions:
+  * each of \a motions (reference -> instance, the first the identity) is refined again on the
+  * reference's pixels and 2 pixels around them (which also holds what the wrong motions kept
+  * from growing: the '+' of an op-amp, whose '-' a mirror puts there); the ICP step of ch. 2.5.
+  * When a motion changed, the set is grown again from \a seeds into \a pixels. */
+void
+refineOnGrownReference (PixelRegionGrowing& growing, int width, int height,
+                        const std::vector<std::array<int, 2>>& seeds, bool mirrors,
+                        std::vector<Eigen::Matrix3d>& motions,
+                        std::vector<std::vector<int>>& pixels)
+{
+  if (pixels.empty () || pixels.front ().empty ())
+    return;
+  std::vector<std::array<int, 2>> grown;
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero ();
+  for (const int q : pixels.front ()) {
+    grown.push_back ({q % width, q / width});
+    centre += Eigen::Vector2d (q % width, q / width);
+  }
+  centre /= static_cast<double> (grown.size ());
+  const std::vector<int> around = pixelsNearSeeds (grown, 2, width, height);
+  bool changed = false;
+  for (std::size_t g = 1; g < motions.size (); ++g) {
+    long agreement = 0;
+    const Eigen::Matrix3d motion =
+        refineOnPixelGrid (growing, around, motions[g], centre,
+                           (motions[g] * centre.homogeneous ()).head<2> (), 2, mirrors, agreement);
+    changed = changed || (motion - motions[g]).cwiseAbs ().maxCoeff () > 0.5;
+    motions[g] = motion;
+  }
+  if (!changed)
+    return;
+  for (const auto& list : pixels)
+    growing.release (list);
+  pixels = growing.grow (motions, seeds);
 }
 
 /** Instances of one set that touch each other are parts of one object when the set's motif
@@ -361,10 +393,21 @@ ImageSymmetryDetector::detect (const RgbImage& image) const
       return fail (cancelled () ? "cancelled" : "the matcher did not run");
     symmetry.timings_ms["matching"] += msSince (start);
 
-    // 4. Growing on the pixel grid, set after set.
+    // 4. Growing on the pixel grid, set after set, those with more instances first: a pixel
+    // joins when most instances agree, so the larger set grows the cleaner instances (two
+    // copies of a symbol agree also on the wiring both happen to have), and the smaller sets
+    // the matcher found besides it would take pixels that belong to it.
     start = std::chrono::steady_clock::now ();
     const std::size_t sets_before = symmetry.instance_sets.size ();
-    for (const InstanceSet& found : matched.instance_sets) {
+    std::vector<const InstanceSet*> by_size;
+    for (const InstanceSet& found : matched.instance_sets)
+      by_size.push_back (&found);
+    std::stable_sort (by_size.begin (), by_size.end (),
+                      [] (const InstanceSet* a, const InstanceSet* b) {
+                        return a->instances.size () > b->instances.size ();
+                      });
+    for (const InstanceSet* found_set : by_size) {
+      const InstanceSet& found = *found_set;
       if (cancelled ())
         return fail ("cancelled");
       if (found.instances.size () < 2)
@@ -417,14 +460,14 @@ ImageSymmetryDetector::detect (const RgbImage& image) const
       }
       // The matcher's set may join copies of different symbols that share a small motif
       // (the smallest building block, ch. 2.4.4): split it into groups of instances that agree
-      // beyond it. The first remaining instance and every other whose pairwise growth reaches
-      // half the best pair's form a group; the rest is split again.
+      // beyond it. Around the corners of the first remaining instance, each other's motion is
+      // refined on the pixel grid, and those that agree there at least half as well as the
+      // best form a group with it; the rest is split again.
       std::vector<std::size_t> remaining (instances.size ());
       for (std::size_t i = 0; i < remaining.size (); ++i)
         remaining[i] = i;
-      // The pairs grow at most twice the descriptor radius from the corners: two copies whose
-      // wires happen to run alike would otherwise grow far along them and outweigh the rest.
-      const int pair_steps = static_cast<int> (std::ceil (2.0 * p.descriptor.radius));
+      const int radius = static_cast<int> (std::ceil (p.descriptor.radius));
+      const int reach = 2 * radius;
       while (remaining.size () >= 2) {
         const std::size_t reference_index = remaining.front ();
         const Eigen::Matrix3d to_reference = motions[reference_index].inverse ();
@@ -432,27 +475,57 @@ ImageSymmetryDetector::detect (const RgbImage& image) const
         for (const auto& [u, v] : seeds)
           addSeed ((motions[reference_index] * Eigen::Vector3d (u, v, 1.0)).head<2> (),
                    reference_seeds);
-        std::vector<std::size_t> pair_pixels (remaining.size (), 0);
-        std::size_t best = 0;
+        const std::vector<int> near_seeds = pixelsNearSeeds (
+            reference_seeds, radius, static_cast<int> (width), static_cast<int> (height));
+        std::vector<Eigen::Matrix3d> relative (remaining.size (), Eigen::Matrix3d::Identity ());
+        std::vector<long> agreement (remaining.size (), 0);
+        std::vector<bool> is_reference (remaining.size (), false);
+        long best = 0;
         for (std::size_t k = 1; k < remaining.size (); ++k) {
-          const Eigen::Matrix3d relative = motions[remaining[k]] * to_reference;
-          pair_pixels[k] = growing
-                               .trial ({Eigen::Matrix3d::Identity (), relative}, reference_seeds,
-                                       pair_steps)
-                               .front ();
-          best = std::max (best, pair_pixels[k]);
+          relative[k] = motions[remaining[k]] * to_reference;
+          if (p.snap_to_pixel_grid) {
+            Eigen::Vector2d centre (reference_seeds.front ()[0], reference_seeds.front ()[1]);
+            Eigen::Vector2d target = (relative[k] * centre.homogeneous ()).head<2> ();
+            matchedCentroids (result.corners, instances[reference_index]->feature_indices,
+                              instances[remaining[k]]->feature_indices, centre, target);
+            relative[k] = refineOnPixelGrid (growing, near_seeds, relative[k], centre, target,
+                                             reach, p.allow_reflections, agreement[k]);
+          }
+          else
+            agreement[k] = growing.agreements ({relative[k]}, near_seeds).front ();
+          // The reference itself again (the matcher took a symbol once more under a wrong
+          // motion, which the refinement corrected): not a copy.
+          is_reference[k] =
+              (relative[k] - Eigen::Matrix3d::Identity ()).cwiseAbs ().maxCoeff () < 0.5;
+          if (!is_reference[k])
+            best = std::max (best, agreement[k]);
         }
         std::vector<std::size_t> group{reference_index}, rest;
-        for (std::size_t k = 1; k < remaining.size (); ++k)
-          (best > 0 && 2 * pair_pixels[k] >= best ? group : rest).push_back (remaining[k]);
+        std::vector<Eigen::Matrix3d> group_motions{Eigen::Matrix3d::Identity ()};
+        for (std::size_t k = 1; k < remaining.size (); ++k) {
+          if (is_reference[k])
+            continue;
+          if (!(agreement[k] > 0 && 2 * agreement[k] >= best)) {
+            rest.push_back (remaining[k]);
+            continue;
+          }
+          // The same copy twice: keep the first.
+          bool repeated = false;
+          for (const Eigen::Matrix3d& other : group_motions)
+            repeated = repeated || (relative[k] - other).cwiseAbs ().maxCoeff () < 0.5;
+          if (repeated)
+            continue;
+          group.push_back (remaining[k]);
+          group_motions.push_back (relative[k]);
+        }
         remaining = rest;
         if (group.size () < 2)
           continue;
 
-        std::vector<Eigen::Matrix3d> group_motions;
-        for (const std::size_t i : group)
-          group_motions.push_back (motions[i] * to_reference);
         std::vector<std::vector<int>> pixels = growing.grow (group_motions, reference_seeds);
+        if (p.snap_to_pixel_grid)
+          refineOnGrownReference (growing, static_cast<int> (width), static_cast<int> (height),
+                                  reference_seeds, p.allow_reflections, group_motions, pixels);
         mergeTouchingInstances (growing, static_cast<int> (width), static_cast<int> (height),
                                 reference_seeds, group_motions, pixels, group);
         InstanceSet set;

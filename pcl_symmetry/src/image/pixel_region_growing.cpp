@@ -77,20 +77,19 @@ dilate (const std::vector<std::uint8_t>& mask, int width, int height, int radius
 PixelRegionGrowing::PixelRegionGrowing (const RgbImage& image,
                                         const PixelGrowingParameters& parameters)
 : image_ (image), parameters_ (parameters), background_ (mostFrequentColour (image)),
-  joinable_ (image.size (), 1), taken_ (image.size (), 0)
+  ink_ (image.size ()), joinable_ (image.size (), 1), taken_ (image.size (), 0)
 {
+  for (std::size_t i = 0; i < image.size (); ++i)
+    ink_[i] = !similar (image[i], background_, parameters_.colour_tolerance);
   if (parameters_.background_margin < 0 || image.empty ())
     return;
-  std::vector<std::uint8_t> ink (image.size ());
-  for (std::size_t i = 0; i < image.size (); ++i)
-    ink[i] = !similar (image[i], background_, parameters_.colour_tolerance);
-  joinable_ = dilate (ink, static_cast<int> (image.width), static_cast<int> (image.height),
+  joinable_ = dilate (ink_, static_cast<int> (image.width), static_cast<int> (image.height),
                       parameters_.background_margin);
 }
 
 std::vector<std::vector<int>>
 PixelRegionGrowing::growInto (const std::vector<Eigen::Matrix3d>& transforms,
-                              const std::vector<std::array<int, 2>>& seeds, int max_steps,
+                              const std::vector<std::array<int, 2>>& seeds,
                               std::vector<std::uint8_t>& taken) const
 {
   const std::size_t n = transforms.size ();
@@ -101,14 +100,14 @@ PixelRegionGrowing::growInto (const std::vector<Eigen::Matrix3d>& transforms,
   const std::size_t required = std::max<std::size_t> (
       2, static_cast<std::size_t> (std::ceil (parameters_.agreement_share * n - 1e-9)));
 
-  // Per pixel, its breadth-first steps from the seeds; -1 until queued.
-  std::vector<int> steps (image_.size (), -1);
+  // Breadth first from the seeds; every pixel is queued once.
+  std::vector<std::uint8_t> queued (image_.size (), 0);
   std::vector<int> queue;
   for (const auto& [u, v] : seeds)
     if (u >= 0 && v >= 0 && u < width && v < height) {
       const int p = v * width + u;
-      if (steps[static_cast<std::size_t> (p)] < 0) {
-        steps[static_cast<std::size_t> (p)] = 0;
+      if (!queued[static_cast<std::size_t> (p)]) {
+        queued[static_cast<std::size_t> (p)] = 1;
         queue.push_back (p);
       }
     }
@@ -147,23 +146,65 @@ PixelRegionGrowing::growInto (const std::vector<Eigen::Matrix3d>& transforms,
       taken[static_cast<std::size_t> (image_of[i])] = 1;
       pixels[i].push_back (image_of[i]);
     }
-    const int next_steps = steps[static_cast<std::size_t> (p)] + 1;
-    if (max_steps >= 0 && next_steps > max_steps)
-      continue;
     const int neighbours[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
     for (const auto& d : neighbours) {
       const int nu = pu + d[0], nv = pv + d[1];
       if (nu < 0 || nv < 0 || nu >= width || nv >= height)
         continue;
       const std::size_t q = static_cast<std::size_t> (nv) * width + nu;
-      if (steps[q] < 0) {
-        steps[q] = next_steps;
+      if (!queued[q]) {
+        queued[q] = 1;
         queue.push_back (static_cast<int> (q));
       }
     }
   }
 
   return pixels;
+}
+
+std::vector<long>
+PixelRegionGrowing::agreements (const std::vector<Eigen::Matrix3d>& transforms,
+                                const std::vector<int>& pixels) const
+{
+  const int width = static_cast<int> (image_.width), height = static_cast<int> (image_.height);
+  std::vector<long> scores (transforms.size (), 0);
+  std::vector<int> valid;
+  valid.reserve (pixels.size ());
+  for (const int p : pixels)
+    if (p >= 0 && static_cast<std::size_t> (p) < image_.size ())
+      valid.push_back (p);
+  for (std::size_t t = 0; t < transforms.size (); ++t) {
+    const Eigen::Matrix3d& transform = transforms[t];
+    // Motions of the pixel grid (integer entries) map in integers, the common case.
+    const Eigen::Matrix<double, 2, 3> top = transform.topRows<2> ();
+    const bool integral = (top.array ().round () - top.array ()).abs ().maxCoeff () < 1e-9 &&
+                          top.cwiseAbs ().maxCoeff () < 1e8;
+    const Eigen::Matrix<long, 2, 3> whole = top.array ().round ().cast<long> ();
+    long score = 0;
+    for (const int p : valid) {
+      const std::size_t i = static_cast<std::size_t> (p);
+      const long u = p % width, v = p / width;
+      long qu, qv;
+      if (integral) {
+        qu = whole (0, 0) * u + whole (0, 1) * v + whole (0, 2);
+        qv = whole (1, 0) * u + whole (1, 1) * v + whole (1, 2);
+      }
+      else {
+        const Eigen::Vector3d q = transform * Eigen::Vector3d (u, v, 1.0);
+        qu = std::lround (q.x ());
+        qv = std::lround (q.y ());
+      }
+      if (qu < 0 || qv < 0 || qu >= width || qv >= height) {
+        score -= ink_[i];
+        continue;
+      }
+      const std::size_t s = static_cast<std::size_t> (qv * width + qu);
+      if (ink_[i] || ink_[s])
+        score += similar (image_[i], image_[s], parameters_.colour_tolerance) ? 1 : -1;
+    }
+    scores[t] = score;
+  }
+  return scores;
 }
 
 void
@@ -176,10 +217,10 @@ PixelRegionGrowing::release (const std::vector<int>& pixels)
 
 std::vector<std::size_t>
 PixelRegionGrowing::trial (const std::vector<Eigen::Matrix3d>& transforms,
-                           const std::vector<std::array<int, 2>>& seeds, int max_steps) const
+                           const std::vector<std::array<int, 2>>& seeds) const
 {
   std::vector<std::uint8_t> taken = taken_;
-  const std::vector<std::vector<int>> pixels = growInto (transforms, seeds, max_steps, taken);
+  const std::vector<std::vector<int>> pixels = growInto (transforms, seeds, taken);
   std::vector<std::size_t> sizes;
   for (const auto& list : pixels)
     sizes.push_back (list.size ());
@@ -190,7 +231,7 @@ std::vector<std::vector<int>>
 PixelRegionGrowing::grow (const std::vector<Eigen::Matrix3d>& transforms,
                           const std::vector<std::array<int, 2>>& seeds)
 {
-  std::vector<std::vector<int>> pixels = growInto (transforms, seeds, -1, taken_);
+  std::vector<std::vector<int>> pixels = growInto (transforms, seeds, taken_);
   // Drop the instances that hardly grew; a set needs two.
   std::size_t largest = 0;
   for (const auto& list : pixels)

@@ -40,7 +40,7 @@ struct PCL_SYMMETRY_EXPORT ImageSymmetryParameters
     * again on the corners that no instance took (ch. 2.4.5: "search for them in the
     * remaining data"), until a pass grows nothing. More passes find the pieces the first
     * missed and more of the repeated wiring of drawings: on the 20 generated circuits, 3
-    * passes gave mean recall 0.983 and precision 0.894, against 0.980 and 0.925 with 1. */
+    * passes gave mean recall 0.998 and precision 0.950, against 0.998 and 0.972 with 1. */
   int passes = 1;
   /** Smallest instance, in matched corners (default 5: with 4, constellations of wire bends
     * and junctions recur by chance in drawings on a grid). */
@@ -99,11 +99,18 @@ struct PCL_SYMMETRY_EXPORT ImageSymmetryResult
   * 2. the k-nearest-neighbour FeatureGraph of the corners;
   * 3. the FeatureGraphMatcher of the point clouds, unchanged: its rigid fit of planar
   *    features with normals gives the 2D motions, the mirrored ones as reflections (det = -1);
-  *    with passes > 1, after growing (4.), steps 2-4 run again on the corners no instance took;
-  * 4. region growing on the 4-neighbourhood of the pixel grid, all instances of a set at
+  *    with passes > 1, after growing (5.), steps 2-5 run again on the corners no instance took;
+  * 4. the motions checked on the pixels: with snap_to_pixel_grid, each is replaced by the
+  *    motion of the pixel grid (any quarter turn and mirror, shifts up to twice the descriptor
+  *    radius) that maps the pixels around the corners best onto the copy, which corrects the
+  *    motions that nearly symmetric symbols let the corners fit wrongly; instances whose
+  *    pixels agree less than half as well as the best are split off into a set of their own
+  *    (a set that joined different symbols through a shared motif);
+  * 5. region growing on the 4-neighbourhood of the pixel grid, all instances of a set at
   *    once from their matched corners: a pixel of the first instance joins when its images in
-  *    the others have its colour (no MLS projection: pixels are exact samples). Instances
-  *    are disjoint; sets claim pixels in the matcher's order.
+  *    the others have its colour (no MLS projection: pixels are exact samples); then the
+  *    motions are checked once more on the grown first instance, and the set grown again if
+  *    one changed. Instances are disjoint; sets with more instances claim pixels first.
   * Deterministic for a given seed at any thread count.
   *
   * \code

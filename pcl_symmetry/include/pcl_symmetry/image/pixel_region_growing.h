@@ -65,27 +65,36 @@ public:
   grow (const std::vector<Eigen::Matrix3d>& transforms,
         const std::vector<std::array<int, 2>>& seeds);
 
+  /** \brief How well each of \a transforms (3 x 3, homogeneous pixel coordinates) maps the
+    * \a pixels (indices v * width + u) of the first instance onto their images: of those
+    * pixels p where p or round (T p) is not background, the number whose colours agree within
+    * colour_tolerance minus the number whose colours do not (an image outside the image
+    * disagrees). The identity scores the ink pixels among \a pixels, the most any can. Whether
+    * pixels are taken does not matter. */
+  std::vector<long>
+  agreements (const std::vector<Eigen::Matrix3d>& transforms, const std::vector<int>& pixels) const;
+
   /** Make \a pixels (indices v * width + u) free again. */
   void
   release (const std::vector<int>& pixels);
 
   /** \brief How many pixels each instance would get from grow (\a transforms, \a seeds),
-    * before the small ones are dropped; nothing is taken. \a max_steps >= 0 stops the growth
-    * that many 4-neighbour steps from the seeds (-1: no limit). */
+    * before the small ones are dropped; nothing is taken. */
   std::vector<std::size_t>
   trial (const std::vector<Eigen::Matrix3d>& transforms,
-         const std::vector<std::array<int, 2>>& seeds, int max_steps = -1) const;
+         const std::vector<std::array<int, 2>>& seeds) const;
 
 private:
   /** The growing of grow (), marking the pixels it takes in \a taken. */
   std::vector<std::vector<int>>
   growInto (const std::vector<Eigen::Matrix3d>& transforms,
-            const std::vector<std::array<int, 2>>& seeds, int max_steps,
-            std::vector<std::uint8_t>& taken) const;
+            const std::vector<std::array<int, 2>>& seeds, std::vector<std::uint8_t>& taken) const;
 
   const RgbImage& image_;
   PixelGrowingParameters parameters_;
   pcl::RGB background_;
+  /** Per pixel: not of the background colour (within colour_tolerance). */
+  std::vector<std::uint8_t> ink_;
   /** Per pixel: may join (not background, or within the margin of a non-background pixel). */
   std::vector<std::uint8_t> joinable_;
   /** Per pixel: taken by a grown instance. */
