@@ -267,6 +267,10 @@ Session::toggleOverlay (const std::string& name)
     vtkSmartPointer<vtkPolyData> data = o == 0   ? keypointCircles (input_)
                                         : o == 1 ? graphEdges (input_)
                                                  : matchedSubgraphs (input_);
+    if (!data) // the matched subgraphs need the instances
+      return "The " + name + " overlay is not available: no symmetry file (--symmetry FILE)";
+    overlay_items_[o] = o == 0 ? input_.features->keypoints.size ()
+                               : static_cast<std::size_t> (data->GetNumberOfLines ());
     viewer_.addModelFromPolyData (data, kOverlayNames[o]);
     viewer_.setShapeRenderingProperties (pcl::visualization::PCL_VISUALIZER_LINE_WIDTH,
                                          o == 2 ? 3.0 : (o == 0 ? 2.0 : 1.0), kOverlayNames[o]);
@@ -282,10 +286,9 @@ Session::toggleOverlay (const std::string& name)
     viewer_.setShapeRenderingProperties (pcl::visualization::PCL_VISUALIZER_OPACITY,
                                          overlay_on_[o] ? 1.0 : 0.0, kOverlayNames[o]);
   }
-  const std::size_t count = o == 0 ? input_.features->keypoints.size ()
-                                   : input_.features->edges.size ();
-  return "Overlay " + name + (overlay_on_[o] ? " on" : " off") + " (" + std::to_string (count) +
-         (o == 0 ? " keypoints)" : " graph edges)");
+  const char* what[3] = {" keypoints)", " graph edges)", " matched edges)"};
+  return "Overlay " + name + (overlay_on_[o] ? " on" : " off") + " (" +
+         std::to_string (overlay_items_[o]) + what[o];
 }
 
 std::string

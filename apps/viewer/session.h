@@ -160,6 +160,8 @@ private:
   Colours shown_;
   std::array<bool, 3> overlay_on_{{false, false, false}};
   std::array<bool, 3> overlay_added_{{false, false, false}};
+  /** What each overlay draws: keypoints, graph edges, matched edges (set when added). */
+  std::array<std::size_t, 3> overlay_items_{{0, 0, 0}};
   std::string reconstructed_ = "off";
   Colours reconstructed_colours_;
   vtkSmartPointer<vtkScalarBarActor> colour_bar_;
