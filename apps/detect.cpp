@@ -37,12 +37,10 @@
 #include <pcl/io/pcd_io.h>
 
 #include <omp.h>
-#include <signal.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
-#include <csignal>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -97,36 +95,6 @@ openViewer (const std::string& scan, const std::string& symmetry)
   ::execv (viewer.c_str (), argv.data ());
   throw pcl_symmetry::OutputError ("--view: cannot start " + viewer.string () + " (" +
                                    std::strerror (errno) + ")");
-}
-
-/** Set by SIGINT / SIGTERM: the run stops at the next stage and writes nothing. */
-volatile std::sig_atomic_t g_interrupted = 0;
-
-void
-onInterrupt (int)
-{
-  g_interrupted = 1;
-}
-
-/** Ctrl-C (or a TERM) stops the run cleanly; a second one kills it as usual. */
-void
-stopOnInterrupt ()
-{
-  struct sigaction action = {};
-  action.sa_handler = onInterrupt;
-  action.sa_flags = SA_RESETHAND;
-  sigemptyset (&action.sa_mask);
-  ::sigaction (SIGINT, &action, nullptr);
-  ::sigaction (SIGTERM, &action, nullptr);
-}
-
-/** The one line an interrupted run ends with; \return its exit code (128 + SIGINT). */
-int
-reportInterrupted (const std::string& output)
-{
-  std::cerr << kAppName << ": interrupted: nothing written (" << output
-            << " keeps what it held)" << std::endl;
-  return 130;
 }
 
 /** A one-line progress bar on stderr, drawn only when stderr is a terminal. */
@@ -390,8 +358,8 @@ main (int argc, char** argv)
               << (parameters.threads > 0 ? parameters.threads : omp_get_max_threads ())
               << " threads)" << std::endl;
     pcl_symmetry::DetectionResult result;
-    stopOnInterrupt ();
-    detector.setCancelCallback ([] { return g_interrupted != 0; });
+    pcl_symmetry::apps::stopGentlyOnInterrupt ();
+    detector.setCancelCallback (pcl_symmetry::apps::interrupted);
     {
       ProgressBar progress;
       detector.setProgressCallback (
@@ -401,8 +369,8 @@ main (int argc, char** argv)
       result = detector.detect (scan);
       detector.setProgressCallback (nullptr);
     }
-    if (result.cancelled || g_interrupted)
-      return reportInterrupted (output);
+    if (result.cancelled || pcl_symmetry::apps::interrupted ())
+      return pcl_symmetry::apps::reportInterrupted (kAppName, output);
     printSummary (result, scan.cloud->size ());
 
     // Everything is computed: write it all, or nothing.
@@ -433,8 +401,8 @@ main (int argc, char** argv)
       }
     });
     // The last moment to stop without a trace; once committed, the new result stands.
-    if (g_interrupted)
-      return reportInterrupted (output);
+    if (pcl_symmetry::apps::interrupted ())
+      return pcl_symmetry::apps::reportInterrupted (kAppName, output);
     staging.commit (names);
     std::cout << "Wrote " << output << " ";
     write_timer.done (scan.cloud->size ());

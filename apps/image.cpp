@@ -133,10 +133,14 @@ main (int argc, char** argv)
     std::cout << "Image: " << image.width << " x " << image.height << " pixels" << std::endl;
 
     pcl_symmetry::ImageSymmetryResult result;
+    pcl_symmetry::apps::stopGentlyOnInterrupt ();
+    detector.setCancelCallback (pcl_symmetry::apps::interrupted);
     {
       pcl_symmetry::apps::LibraryLog log;
       result = detector.detect (image);
       const std::string messages = log.release ();
+      if (pcl_symmetry::apps::interrupted ())
+        return pcl_symmetry::apps::reportInterrupted (app, output);
       if (!result.success)
         throw pcl_symmetry::InputError (input + ": " + result.error);
       std::cerr << messages;
@@ -192,6 +196,9 @@ main (int argc, char** argv)
       if (!demo.empty ())
         pcl_symmetry::writePng (staging.path ("input.png"), image);
     });
+    // The last moment to stop without a trace; once committed, the new result stands.
+    if (pcl_symmetry::apps::interrupted ())
+      return pcl_symmetry::apps::reportInterrupted (app, output);
     staging.commit (names);
     std::cout << "Wrote " << output << " ";
     timer.done (image.size ());

@@ -87,10 +87,14 @@ main (int argc, char** argv)
               << " faces (" << mesh.triangles.size () << " triangles)" << std::endl;
 
     pcl_symmetry::MeshSymmetryResult result;
+    pcl_symmetry::apps::stopGentlyOnInterrupt ();
+    detector.setCancelCallback (pcl_symmetry::apps::interrupted);
     {
       pcl_symmetry::apps::LibraryLog log;
       result = detector.detect (mesh);
       const std::string messages = log.release ();
+      if (pcl_symmetry::apps::interrupted ())
+        return pcl_symmetry::apps::reportInterrupted (app, output);
       if (!result.success)
         throw pcl_symmetry::InputError (input + ": " + result.error);
       std::cerr << messages;
@@ -140,6 +144,9 @@ main (int argc, char** argv)
                                            result.triangle_labels, symmetry);
       pcl_symmetry::writeSymmetryFile (staging.path ("symmetry.json"), symmetry, true);
     });
+    // The last moment to stop without a trace; once committed, the new result stands.
+    if (pcl_symmetry::apps::interrupted ())
+      return pcl_symmetry::apps::reportInterrupted (app, output);
     staging.commit (names);
     std::cout << "Wrote " << output << " ";
     timer.done (mesh.num_input_faces);

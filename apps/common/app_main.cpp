@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <csignal>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -40,6 +41,28 @@ onInterrupt (int)
   ::_exit (130);
 }
 
+/** Set by the first SIGINT / SIGTERM after stopGentlyOnInterrupt (). */
+volatile std::sig_atomic_t g_interrupted = 0;
+
+/** The gentle handler: the first signal sets the flag, the next stops at once. */
+void
+onInterruptGently (int signal)
+{
+  if (g_interrupted)
+    onInterrupt (signal);
+  g_interrupted = 1;
+}
+
+void
+installInterruptHandler (void (*handler) (int))
+{
+  struct sigaction action = {};
+  action.sa_handler = handler;
+  sigemptyset (&action.sa_mask);
+  ::sigaction (SIGINT, &action, nullptr);
+  ::sigaction (SIGTERM, &action, nullptr);
+}
+
 void
 stopCleanlyOnInterrupt (const std::string& app_name)
 {
@@ -49,14 +72,30 @@ stopCleanlyOnInterrupt (const std::string& app_name)
   const int own_stderr = ::dup (STDERR_FILENO);
   if (own_stderr >= 0)
     g_interrupt_stderr = own_stderr;
-  struct sigaction action = {};
-  action.sa_handler = onInterrupt;
-  sigemptyset (&action.sa_mask);
-  ::sigaction (SIGINT, &action, nullptr);
-  ::sigaction (SIGTERM, &action, nullptr);
+  installInterruptHandler (onInterrupt);
 }
 
 } // namespace
+
+void
+stopGentlyOnInterrupt ()
+{
+  installInterruptHandler (onInterruptGently);
+}
+
+bool
+interrupted ()
+{
+  return g_interrupted != 0;
+}
+
+int
+reportInterrupted (const std::string& app_name, const std::string& output)
+{
+  std::cerr << app_name << ": interrupted: nothing written (" << output
+            << " keeps what it held)" << std::endl;
+  return 130;
+}
 
 int
 runApp (const std::string& app_name, CLI::App& cli, int argc, char** argv,

@@ -30,11 +30,27 @@ public:
   * bad command line (a CLI11 parse error or a UsageError), 1 for any other failure, printing
   * "<app>: error: <message>" to stderr. While \a body runs, Ctrl-C (SIGINT) or SIGTERM
   * removes the temporary files of the atomic writes in progress, prints "<app>: interrupted:
-  * ..." and exits with 130: no partial file is left (an app may install its own handler to
-  * stop more gently, as pcl_symmetry_detect does). */
+  * ..." and exits with 130: no partial file is left (stopGentlyOnInterrupt () lets a run
+  * stop at its next check instead). */
 int
 runApp (const std::string& app_name, CLI::App& cli, int argc, char** argv,
         const std::function<int ()>& body);
+
+/** From now on, the first Ctrl-C (SIGINT) or SIGTERM only sets the flag interrupted ()
+  * reports: the run checks it between its stages and in the library's cancel callbacks, and
+  * unwinds, removing its staging folder, having written nothing. A second one stops at once,
+  * as under runApp (). For the apps whose long stages can be cancelled. */
+void
+stopGentlyOnInterrupt ();
+
+/** \return whether Ctrl-C or SIGTERM came since stopGentlyOnInterrupt (). */
+bool
+interrupted ();
+
+/** Print the line an interrupted run ends with, "<app>: interrupted: nothing written (<output>
+  * keeps what it held)"; \return its exit code, 130 (128 + SIGINT). */
+int
+reportInterrupted (const std::string& app_name, const std::string& output);
 
 /** Add the --threads option (default: all cores), validated to 1..256, and apply it to
   * OpenMP when the command line has been parsed. */

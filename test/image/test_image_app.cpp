@@ -130,6 +130,22 @@ TEST (ImageApp, BadInputsGiveOneLineNamingTheFile)
   EXPECT_EQ (test::readBytes (dir.path ("demo/overlay.png")), overlay) << "the input is unchanged";
 }
 
+TEST (ImageApp, CtrlCStopsTheRunAndWritesNothing)
+{
+  // 300 RANSAC iterations take seconds: the interrupt comes during the matching.
+  test::TempDir dir;
+  fs::create_directories (dir.path ("out"));
+  std::ofstream (dir.path ("out/notes.txt")) << "mine\n";
+  const test::AppRun run = test::interruptOnceItPrints (
+      {app_path, "--demo", "circuit", "--iterations", "300", "--output", dir.path ("out"),
+       "--threads", "2"},
+      dir.path (), "Image:", 500);
+  ASSERT_EQ (run.exit_code, 130) << "not stopped by Ctrl-C: " << run.out << run.err;
+  EXPECT_EQ (run.err.rfind ("pcl_symmetry_image: interrupted: nothing written", 0), 0u) << run.err;
+  EXPECT_EQ (std::count (run.err.begin (), run.err.end (), '\n'), 1) << run.err;
+  EXPECT_EQ (test::entriesOf (dir.path ("out")), std::vector<std::string>{"notes.txt"});
+}
+
 int
 main (int argc, char** argv)
 {

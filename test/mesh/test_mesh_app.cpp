@@ -235,6 +235,24 @@ TEST (MeshApp, FandiskNothing)
     ASSERT_EQ (label, 0u);
 }
 
+TEST (MeshApp, CtrlCStopsTheRunAndWritesNothing)
+{
+  // gears.stl's matching takes seconds: the interrupt comes during it.
+  const std::string stl = sharedFile ("gears.stl");
+  if (!fs::exists (stl))
+    GTEST_SKIP () << "shared CAD data absent: " << stl;
+  test::TempDir dir;
+  fs::create_directories (dir.path ("out"));
+  std::ofstream (dir.path ("out/notes.txt")) << "mine\n";
+  const test::AppRun run = test::interruptOnceItPrints (
+      {app_path, stl, "--output", dir.path ("out"), "--threads", "2"}, dir.path (), "Mesh:", 1000);
+  ASSERT_EQ (run.exit_code, 130) << "not stopped by Ctrl-C: " << run.out << run.err;
+  EXPECT_EQ (run.err.rfind ("pcl_symmetry_mesh: interrupted: nothing written", 0), 0u) << run.err;
+  EXPECT_EQ (std::count (run.err.begin (), run.err.end (), '\n'), 1) << run.err;
+  // Nothing but the user's file: no output, no staging folder.
+  EXPECT_EQ (test::entriesOf (dir.path ("out")), std::vector<std::string>{"notes.txt"});
+}
+
 int
 main (int argc, char** argv)
 {

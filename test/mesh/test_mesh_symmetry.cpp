@@ -200,6 +200,30 @@ TEST (MeshSymmetryDetector, RetriangulationRepairsInconsistentCaps)
   EXPECT_LT (labelled, 100u);
 }
 
+TEST (MeshSymmetryDetector, CancelCallbackStopsTheDetection)
+{
+  TriangleMesh mesh;
+  test::appendPrism (mesh, test::irregularOutline (), 1.3, Eigen::Matrix4d::Identity (), 0);
+  test::appendPrism (mesh, test::irregularOutline (), 1.3,
+                     test::placement (Eigen::Vector3d::UnitZ (), 0.5, Eigen::Vector3d (9, 0, 0)), 0);
+  MeshSymmetryDetector detector;
+  detector.setParameters (singleThread ());
+  // Asked at every stage: stopping at the first, the third or any later ask.
+  for (const int asks : {1, 3, 1000}) {
+    int asked = 0;
+    detector.setCancelCallback ([&asked, asks] { return ++asked >= asks; });
+    const MeshSymmetryResult result = detector.detect (mesh);
+    if (asked < asks) { // finished before the callback said stop
+      EXPECT_TRUE (result.success) << result.error;
+      continue;
+    }
+    EXPECT_FALSE (result.success) << "stopped at ask " << asks;
+    EXPECT_EQ (result.error, "cancelled");
+  }
+  detector.setCancelCallback (nullptr);
+  EXPECT_TRUE (detector.detect (mesh).success);
+}
+
 TEST (MeshSymmetryDetector, NothingOnAMeshWithoutRepetition)
 {
   // Two different irregular frusta (no symmetry of their own, none between them).

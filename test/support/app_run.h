@@ -6,12 +6,18 @@
 #include <pcl/PCLPointCloud2.h>
 #include <pcl/io/pcd_io.h>
 
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
+#include <vector>
 
 namespace pcl_symmetry {
 namespace test {
@@ -59,6 +65,60 @@ runCommand (const std::string& command, const std::string& capture_dir)
   run.out = readBytes (out);
   run.err = readBytes (err);
   return run;
+}
+
+/** Start \a argv (the app's path, then its arguments) with stdout and stderr in files of
+  * \a capture_dir; once its stdout holds \a cue (waiting at most 60 s), and \a delay_ms later,
+  * send it SIGINT, as Ctrl-C does; wait for it. \return the run, exit_code -1 when a signal
+  * ended it instead of an exit. */
+inline AppRun
+interruptOnceItPrints (const std::vector<std::string>& argv, const std::string& capture_dir,
+                       const std::string& cue, int delay_ms)
+{
+  namespace fs = std::filesystem;
+  const std::string out = (fs::path (capture_dir) / "stdout.txt").string ();
+  const std::string err = (fs::path (capture_dir) / "stderr.txt").string ();
+  AppRun run;
+  const pid_t child = ::fork ();
+  if (child < 0)
+    return run;
+  if (child == 0) {
+    const int out_fd = ::open (out.c_str (), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int err_fd = ::open (err.c_str (), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int in_fd = ::open ("/dev/null", O_RDONLY);
+    if (out_fd < 0 || err_fd < 0 || in_fd < 0)
+      ::_exit (126);
+    ::dup2 (in_fd, 0);
+    ::dup2 (out_fd, 1);
+    ::dup2 (err_fd, 2);
+    std::vector<char*> args;
+    for (const std::string& a : argv)
+      args.push_back (const_cast<char*> (a.c_str ()));
+    args.push_back (nullptr);
+    ::execv (args.front (), args.data ());
+    ::_exit (127);
+  }
+  for (int i = 0; i < 1200 && readBytes (out).find (cue) == std::string::npos; ++i)
+    ::usleep (50000);
+  ::usleep (static_cast<useconds_t> (delay_ms) * 1000);
+  ::kill (child, SIGINT);
+  int status = 0;
+  ::waitpid (child, &status, 0);
+  run.exit_code = WIFEXITED (status) ? WEXITSTATUS (status) : -1;
+  run.out = readBytes (out);
+  run.err = readBytes (err);
+  return run;
+}
+
+/** The names of the entries of \a dir, hidden ones included, sorted. */
+inline std::vector<std::string>
+entriesOf (const std::string& dir)
+{
+  std::vector<std::string> names;
+  for (const auto& entry : std::filesystem::directory_iterator (dir))
+    names.push_back (entry.path ().filename ().string ());
+  std::sort (names.begin (), names.end ());
+  return names;
 }
 
 /** Points (width x height) in the header of the PCD file \a path; -1 when unreadable. */

@@ -250,6 +250,12 @@ MeshSymmetryDetector::detect (const TriangleMesh& mesh) const
     return result;
   };
   const MeshSymmetryParameters& p = parameters_;
+  const auto cancelled = [this] { return cancelled_ && cancelled_ (); };
+  const auto stop = [&result] { // cancelled: no error to log
+    result.success = false;
+    result.error = "cancelled";
+    return result;
+  };
   if (mesh.triangles.empty ())
     return fail ("the mesh has no triangles");
   const double diagonal = mesh.boundingBoxDiagonal ();
@@ -272,6 +278,8 @@ MeshSymmetryDetector::detect (const TriangleMesh& mesh) const
   if (p.require_manifold && !non_manifold.empty ())
     return fail ("the mesh is not manifold: " + non_manifold + " (after welding)");
   result.symmetry.timings_ms["preprocessing"] = msSince (start);
+  if (cancelled ())
+    return stop ();
 
   // Features and graph: a node per non-degenerate triangle, the adjacency as edges.
   start = std::chrono::steady_clock::now ();
@@ -293,6 +301,8 @@ MeshSymmetryDetector::detect (const TriangleMesh& mesh) const
   }
   result.graph_edges = graph->numEdges ();
   result.symmetry.timings_ms["graph"] = msSince (start);
+  if (cancelled ())
+    return stop ();
 
   // Matching with the tolerances of exact data.
   start = std::chrono::steady_clock::now ();
@@ -307,9 +317,12 @@ MeshSymmetryDetector::detect (const TriangleMesh& mesh) const
   matcher.setDescriptorTolerance (tolerance);
   matcher.setScaleTolerance (0.01);
   matcher.setMinFeatures (p.min_triangles);
+  matcher.setProgressCallback ([&cancelled] (double) { return !cancelled (); });
   SymmetrySet matched;
+  if (cancelled ())
+    return stop ();
   if (!matcher.match (matched))
-    return fail ("the matcher did not run");
+    return cancelled () ? stop () : fail ("the matcher did not run");
   result.symmetry.timings_ms["matching"] = msSince (start);
 
   // Instances: completed whole parts, or the matcher's instances as found.

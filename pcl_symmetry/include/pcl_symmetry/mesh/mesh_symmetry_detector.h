@@ -10,6 +10,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -114,6 +115,14 @@ public:
     return parameters_;
   }
 
+  /** Asked between stages and during matching; return true to stop (detect () then returns
+    * success = false with error "cancelled"). */
+  void
+  setCancelCallback (std::function<bool ()> cancelled)
+  {
+    cancelled_ = std::move (cancelled);
+  }
+
   /** \brief Run the detection. Never throws: a mesh without triangles or (with
     * require_manifold) with a non-manifold edge gives success == false, a PCL_ERROR and
     * result.error. */
@@ -122,6 +131,7 @@ public:
 
 private:
   MeshSymmetryParameters parameters_;
+  std::function<bool ()> cancelled_;
 };
 
 } // namespace pcl_symmetry
