@@ -23,10 +23,6 @@
 #include <iostream>
 #include <sstream>
 #include <string>
-#include <csignal>
-#include <fcntl.h>
-#include <sys/wait.h>
-#include <unistd.h>
 #include <vector>
 
 namespace fs = std::filesystem;
@@ -340,38 +336,16 @@ TEST_F (DetectApp, CtrlCStopsTheRunAndWritesNothing)
   // comes after its first stage has begun.
   fs::create_directories (path ("out"));
   writeBytes (path ("out/notes.txt"), "mine\n");
-  const std::string out = path ("capture/interrupted.out");
-  const std::string err = path ("capture/interrupted.err");
-  const pid_t child = ::fork ();
-  ASSERT_GE (child, 0);
-  if (child == 0) {
-    const int out_fd = ::open (out.c_str (), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int err_fd = ::open (err.c_str (), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    ::dup2 (out_fd, 1);
-    ::dup2 (err_fd, 2);
-    const std::string output = path ("out");
-    ::execl (app_path.c_str (), app_path.c_str (), "--demo", "facade", "--output",
-             output.c_str (), static_cast<char*> (nullptr));
-    ::_exit (127);
-  }
-  // Interrupt once the detection has started (its first line is printed).
-  for (int i = 0; i < 200 && readBytes (out).find ("Detecting") == std::string::npos; ++i)
-    ::usleep (50000);
-  ::usleep (300000);
-  ASSERT_EQ (::kill (child, SIGINT), 0);
-  int status = 0;
-  ASSERT_EQ (::waitpid (child, &status, 0), child);
-  ASSERT_TRUE (WIFEXITED (status)) << "killed by a signal instead of stopping: " << readBytes (err);
-  EXPECT_EQ (WEXITSTATUS (status), 130) << readBytes (err);
-  const std::string message = readBytes (err);
+  const AppRun run = pcl_symmetry::test::interruptOnceItPrints (
+      {app_path, "--demo", "facade", "--output", path ("out")}, path ("capture"), "Detecting", 300);
+  ASSERT_NE (run.exit_code, -1) << "killed by a signal instead of stopping: " << run.err;
+  EXPECT_EQ (run.exit_code, 130) << run.err;
+  const std::string& message = run.err;
   EXPECT_EQ (message.rfind ("pcl_symmetry_detect: interrupted: nothing written", 0), 0u) << message;
   EXPECT_EQ (std::count (message.begin (), message.end (), '\n'), 1) << message;
   // Nothing but the user's file: no output, no staging folder.
   EXPECT_EQ (filesUnder (path ("out")), std::vector<std::string>{"notes.txt"});
-  std::size_t entries = 0;
-  for ([[maybe_unused]] const auto& entry : fs::directory_iterator (path ("out")))
-    ++entries;
-  EXPECT_EQ (entries, 1u);
+  EXPECT_EQ (pcl_symmetry::test::entriesOf (path ("out")), std::vector<std::string>{"notes.txt"});
 }
 
 int
