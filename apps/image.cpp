@@ -60,7 +60,7 @@ main (int argc, char** argv)
                 "pixels");
   cli.add_option ("--descriptor-radius", parameters.descriptor.radius,
                   "Radius (pixels) of the colour histogram disc around a corner")
-      ->check (CLI::Range (1.0, 100.0))
+      ->check (pcl_symmetry::apps::finitePositive () & CLI::Range (1.0, 100.0))
       ->capture_default_str ();
   cli.add_option ("--rings", parameters.descriptor.rings,
                   "Concentric rings of the colour histogram (1 = the plain disc histogram)")
@@ -68,7 +68,7 @@ main (int argc, char** argv)
       ->capture_default_str ();
   cli.add_option ("--position-tolerance", parameters.position_tolerance,
                   "Largest distance (pixels) between corresponding corners")
-      ->check (CLI::Range (0.01, 100.0))
+      ->check (pcl_symmetry::apps::finitePositive () & CLI::Range (0.01, 100.0))
       ->capture_default_str ();
   cli.add_option ("--descriptor-tolerance", parameters.descriptor_tolerance,
                   "Largest L2 distance between corresponding corners' histograms")

@@ -55,7 +55,7 @@ main (int argc, char** argv)
       ->capture_default_str ();
   cli.add_option ("--planar-angle", parameters.planar_angle_deg,
                   "Angle (degrees) under which adjacent triangles are coplanar")
-      ->check (pcl_symmetry::apps::finitePositive ())
+      ->check (pcl_symmetry::apps::finitePositive () & CLI::Range (0.0, 90.0))
       ->capture_default_str ();
   cli.add_option ("--min-triangles", parameters.min_triangles, "Smallest instance, in triangles")
       ->check (CLI::Range (2, 1 << 30))

@@ -57,19 +57,21 @@ if(TARGET pcl_symmetry_detect AND TARGET pcl_symmetry_compress)
 endif()
 
 # Issue #8's bad-input table (docs/bad_input.md): every app on every bad input, one test a row.
-if(TARGET pcl_symmetry_detect AND TARGET pcl_symmetry_compress AND TARGET pcl_symmetry_decompress
-   AND TARGET pcl_symmetry_reconstruct AND TARGET pcl_symmetry_evaluate
-   AND TARGET pcl_symmetry_generate)
-  set(_bad_input_apps $<TARGET_FILE:pcl_symmetry_detect> $<TARGET_FILE:pcl_symmetry_compress>
-    $<TARGET_FILE:pcl_symmetry_decompress> $<TARGET_FILE:pcl_symmetry_reconstruct>
-    $<TARGET_FILE:pcl_symmetry_evaluate> $<TARGET_FILE:pcl_symmetry_generate>)
-  set(_bad_input_deps pcl_symmetry_detect pcl_symmetry_compress pcl_symmetry_decompress
-    pcl_symmetry_reconstruct pcl_symmetry_evaluate pcl_symmetry_generate)
-  if(TARGET pcl_symmetry_viewer AND TARGET pcl_visualization)
-    list(APPEND _bad_input_apps $<TARGET_FILE:pcl_symmetry_viewer>)
-    list(APPEND _bad_input_deps pcl_symmetry_viewer)
+# Each app built is passed as NAME=PATH; the rows of an app that is not (the viewer without
+# PCL's visualization) are skipped. libjpeg writes the test's JPEG inputs.
+set(_bad_input_apps "")
+set(_bad_input_deps "")
+foreach(_app detect compress decompress reconstruct evaluate generate viewer image mesh)
+  if(TARGET pcl_symmetry_${_app}
+     AND (NOT _app STREQUAL "viewer" OR TARGET pcl_visualization))
+    list(APPEND _bad_input_apps ${_app}=$<TARGET_FILE:pcl_symmetry_${_app}>)
+    list(APPEND _bad_input_deps pcl_symmetry_${_app})
   endif()
+endforeach()
+find_package(JPEG)
+if(_bad_input_apps AND JPEG_FOUND)
   pcl_symmetry_add_test(test_bad_input test_bad_input.cpp ARGS ${_bad_input_apps})
+  target_link_libraries(test_bad_input PRIVATE JPEG::JPEG)
   add_dependencies(test_bad_input ${_bad_input_deps})
   set_tests_properties(test_bad_input PROPERTIES TIMEOUT 600)
 endif()

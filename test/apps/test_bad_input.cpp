@@ -1,16 +1,19 @@
 /** \file test_bad_input.cpp  Issue #8's "bad input" table (docs/bad_input.md), one test a
   * row: every app run on a bad input (missing, unreadable, empty, degenerate, huge or
-  * malformed files, bad symmetry files, corrupt .psym files, impossible parameters, unusable
-  * outputs). Each row checks the documented behaviour: the exit code (0 = works, 1 = input or
-  * output error, 2 = bad command line), a one-line "pcl_symmetry_<app>: error: ..." naming the
-  * file, field or parameter, no crash and no hang (`timeout 60`), no output left behind by a
-  * failure and every input byte-identical afterwards.
+  * malformed files, bad symmetry files, corrupt .psym files, broken images and meshes,
+  * impossible parameters, unusable outputs). Each row checks the documented behaviour: the exit
+  * code (0 = works, 1 = input or output error, 2 = bad command line), a one-line
+  * "pcl_symmetry_<app>: error: ..." naming the file, field or parameter, no crash and no hang
+  * (`timeout 60`), no output left behind by a failure and every input byte-identical afterwards.
   *
-  * The apps' paths come on the command line, in this order: detect compress decompress
-  * reconstruct evaluate generate [viewer]. */
+  * The apps' paths come on the command line as NAME=PATH (detect=build/bin/pcl_symmetry_detect
+  * ...; names: detect compress decompress reconstruct evaluate generate viewer image mesh); the
+  * rows of an app not given are skipped. */
 
 #include <pcl_symmetry/common/symmetry_set.h>
+#include <pcl_symmetry/generation/circuit_image.h>
 #include <pcl_symmetry/generation/generate_scene.h>
+#include <pcl_symmetry/image/image_io.h>
 #include <pcl_symmetry/io/detection_output.h>
 #include <pcl_symmetry/io/symmetry_json.h>
 
@@ -27,8 +30,10 @@
 #include <array>
 #include <atomic>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -39,6 +44,8 @@
 #include <string>
 #include <thread>
 #include <vector>
+
+#include <jpeglib.h>  // after <cstdio>: it uses FILE and size_t without including them
 
 namespace fs = std::filesystem;
 using pcl_symmetry::test::AppRun;
@@ -51,8 +58,8 @@ namespace {
 /** App name ("detect", ...) -> path of its binary, from the command line. */
 std::map<std::string, std::string> app_paths;
 
-/** The shared inputs every row may copy: a small "parts" scene with its truth, and a .psym
-  * of it. Made once (SetUpTestSuite). */
+/** The shared inputs every row may copy: a small "parts" scene with its truth, a .psym of it,
+  * and a small circuit diagram as PNG and JPEG. Made once (SetUpTestSuite). */
 struct SharedInputs
 {
   fs::path dir;
@@ -905,6 +912,651 @@ addPsymRows (std::vector<Row>& rows)
 }
 
 // ---------------------------------------------------------------------------------------
+// Files given to pcl_symmetry_image and pcl_symmetry_mesh, each written as "in.<ext>".
+
+/** A file given to pcl_symmetry_image or pcl_symmetry_mesh that the app refuses. */
+struct FileInput
+{
+  std::string name;
+  std::string file;
+  /** Writes the file (and returns "" or a reason to skip the row). */
+  std::function<std::string (const Scratch&)> write;
+  /** Text the error line must contain besides the file ("" = the file only). */
+  std::string mention;
+};
+
+/** The bytes of a shared input. */
+std::string
+sharedBytes (const std::string& name)
+{
+  return readBytes ((shared->dir / name).string ());
+}
+
+/** The FileInput cases every reader has: nothing there, a folder there, no permission (skipped
+  * as root), an empty file. \a unreadable gives the bytes of the file made unreadable. */
+void
+addUnreadableInputs (std::vector<FileInput>& inputs, const std::string& file,
+                     std::function<std::string ()> unreadable, const std::string& missing)
+{
+  inputs.push_back ({"MissingFile", file, [] (const Scratch&) { return std::string (); },
+                     missing});
+  inputs.push_back ({"DirectoryInsteadOfFile", file,
+                     [file] (const Scratch& s) {
+                       fs::create_directories (s.path (file));
+                       return std::string ();
+                     },
+                     "directory"});
+  inputs.push_back ({"NoReadPermission", file,
+                     [file, unreadable] (const Scratch& s) {
+                       if (runningAsRoot ())
+                         return std::string ("running as root: permissions do not stop reading");
+                       s.write (file, unreadable ());
+                       fs::permissions (s.path (file), fs::perms::none);
+                       return std::string ();
+                     },
+                     ""});
+  inputs.push_back ({"EmptyFile", file, writes (file, [] () { return std::string (); }),
+                     "empty"});
+}
+
+/** The rows of \a inputs for \a app ("image", "mesh"): each refused with exit 1, one line
+  * naming the file. */
+void
+addFileInputRows (std::vector<Row>& rows, const std::string& app, const std::string& prefix,
+                  const std::vector<FileInput>& inputs)
+{
+  for (const FileInput& input : inputs)
+    rows.push_back ({prefix + input.name, app, 1, [input] (const Scratch& s) {
+                       Case c;
+                       c.skip = input.write (s);
+                       c.arguments = s.arg (input.file) + " --output " + s.arg ("out") +
+                                     " --threads 1";
+                       c.mention_file = input.file;
+                       c.mention = input.mention;
+                       return c;
+                     }});
+}
+
+/** A row where \a app works on \a file (written by \a write) and writes \a outputs into out/. */
+Row
+workingFileRow (const std::string& name, const std::string& app, const std::string& file,
+                std::function<void (const Scratch&)> write, const std::string& options,
+                const std::vector<std::string>& outputs)
+{
+  return {name, app, 0, [file, write, options, outputs] (const Scratch& s) {
+            write (s);
+            Case c;
+            c.arguments = s.arg (file) + " --output " + s.arg ("out") + " --threads 1" +
+                          (options.empty () ? std::string () : " " + options);
+            c.outputs = outputs;
+            c.output_folder = "out";
+            return c;
+          }};
+}
+
+// Images (pcl_symmetry_image): PNG and JPEG.
+
+const std::vector<std::string> kImageOutputs = {"out/labels.png", "out/instances.png",
+                                                "out/overlay.png", "out/symmetry.json"};
+
+/** A small circuit diagram (256 x 192 pixels, two symbol types stamped twice each): repeated
+  * symbols the app finds in well under a second. */
+pcl_symmetry::RgbImage
+smallCircuit ()
+{
+  pcl_symmetry::CircuitImageParameters parameters;
+  parameters.width = 256;
+  parameters.height = 192;
+  parameters.symbol_types = 2;
+  parameters.stamps_per_type = 2;
+  return pcl_symmetry::generateCircuitImage (parameters).image;
+}
+
+/** \a image as a baseline JPEG file (quality 90), encoded with libjpeg. */
+std::string
+jpegBytes (const pcl_symmetry::RgbImage& image)
+{
+  jpeg_compress_struct info;
+  jpeg_error_mgr errors;
+  info.err = jpeg_std_error (&errors);
+  jpeg_create_compress (&info);
+  unsigned char* buffer = nullptr;
+  unsigned long size = 0;
+  jpeg_mem_dest (&info, &buffer, &size);
+  info.image_width = image.width;
+  info.image_height = image.height;
+  info.input_components = 3;
+  info.in_color_space = JCS_RGB;
+  jpeg_set_defaults (&info);
+  jpeg_set_quality (&info, 90, TRUE);
+  jpeg_start_compress (&info, TRUE);
+  std::vector<JSAMPLE> row (3 * static_cast<std::size_t> (image.width));
+  while (info.next_scanline < info.image_height) {
+    const std::size_t first = static_cast<std::size_t> (info.next_scanline) * image.width;
+    for (std::size_t u = 0; u < image.width; ++u) {
+      const pcl::RGB& pixel = image[first + u];
+      row[3 * u] = pixel.r;
+      row[3 * u + 1] = pixel.g;
+      row[3 * u + 2] = pixel.b;
+    }
+    JSAMPROW rows[1] = {row.data ()};
+    jpeg_write_scanlines (&info, rows, 1);
+  }
+  jpeg_finish_compress (&info);
+  jpeg_destroy_compress (&info);
+  const std::string bytes (reinterpret_cast<const char*> (buffer), size);
+  std::free (buffer);
+  return bytes;
+}
+
+/** The CRC-32 the PNG specification puts after each chunk (over its type and data). */
+std::uint32_t
+pngCrc (const std::string& bytes)
+{
+  std::uint32_t crc = 0xFFFFFFFFu;
+  for (const char byte : bytes) {
+    crc ^= static_cast<unsigned char> (byte);
+    for (int bit = 0; bit < 8; ++bit)
+      crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
+  }
+  return ~crc;
+}
+
+/** \a png with the width and height in its IHDR chunk (the first one: bytes 8-32) replaced
+  * and the chunk's CRC recomputed, so that only the size is wrong. */
+std::string
+withPngSize (std::string png, std::uint32_t width, std::uint32_t height)
+{
+  const auto put = [&png] (std::size_t at, std::uint32_t value) {
+    for (std::size_t i = 0; i < 4; ++i)
+      png[at + i] = static_cast<char> ((value >> (24 - 8 * i)) & 0xFFu);
+  };
+  if (png.size () < 33 || png.compare (12, 4, "IHDR") != 0)
+    return "(test set-up: not a PNG with IHDR first)";
+  put (16, width);
+  put (20, height);
+  put (29, pngCrc (png.substr (12, 17)));
+  return png;
+}
+
+/** \a png with a byte in the middle of its first IDAT chunk's data flipped (the chunk's CRC
+  * left as it was): the compressed pixels are corrupt. */
+std::string
+withCorruptPixels (std::string png)
+{
+  const std::size_t type = png.find ("IDAT");
+  if (type == std::string::npos || type < 4)
+    return "(test set-up: no IDAT chunk)";
+  std::size_t length = 0;
+  for (std::size_t i = type - 4; i < type; ++i)
+    length = (length << 8) | static_cast<unsigned char> (png[i]);
+  const std::size_t at = type + 4 + length / 2;
+  png[at] = static_cast<char> (png[at] ^ 0x5a);
+  return png;
+}
+
+/** \a jpeg with the size in its first start-of-frame segment (SOF0, SOF1 or SOF2: FF C0..C2,
+  * length, precision, height, width) replaced. */
+std::string
+withJpegSize (std::string jpeg, std::uint16_t width, std::uint16_t height)
+{
+  for (std::size_t i = 2; i + 9 < jpeg.size (); ++i) {
+    const auto byte = [&jpeg] (std::size_t at) { return static_cast<unsigned char> (jpeg[at]); };
+    if (byte (i) != 0xFF || byte (i + 1) < 0xC0 || byte (i + 1) > 0xC2)
+      continue;
+    jpeg[i + 5] = static_cast<char> (height >> 8);
+    jpeg[i + 6] = static_cast<char> (height & 0xFF);
+    jpeg[i + 7] = static_cast<char> (width >> 8);
+    jpeg[i + 8] = static_cast<char> (width & 0xFF);
+    return jpeg;
+  }
+  return "(test set-up: no start-of-frame segment)";
+}
+
+void
+addImageRows (std::vector<Row>& rows)
+{
+  const auto png = [] () { return sharedBytes ("circuit.png"); };
+  const auto jpeg = [] () { return sharedBytes ("circuit.jpg"); };
+  const auto text = [] (std::string t) { return [t] () { return t; }; };
+  std::vector<FileInput> inputs;
+  addUnreadableInputs (inputs, "in.png", png, "no such file");
+  inputs.push_back ({"EmptyJpegFile", "in.jpg", writes ("in.jpg", text ("")), "empty"});
+  inputs.push_back ({"TextNamedPng", "in.png", writes ("in.png", text ("hello, world\n")),
+                     "not a PNG file"});
+  inputs.push_back ({"PngCutInHalf", "in.png",
+                     writes ("in.png",
+                             [png] () {
+                               const std::string bytes = png ();
+                               return bytes.substr (0, bytes.size () / 2);
+                             }),
+                     "truncated PNG file"});
+  inputs.push_back ({"PngWithoutEnd", "in.png",
+                     writes ("in.png",
+                             [png] () {
+                               const std::string bytes = png ();  // the IEND chunk cut off
+                               return bytes.substr (0, bytes.size () - 12);
+                             }),
+                     "truncated PNG file"});
+  inputs.push_back ({"PngAbsurdSize", "in.png",
+                     writes ("in.png", [png] () { return withPngSize (png (), 100000, 100000); }),
+                     "image too large"});
+  inputs.push_back ({"PngSizeBeyondItsData", "in.png",
+                     writes ("in.png", [png] () { return withPngSize (png (), 16384, 16384); }),
+                     "cannot hold"});
+  inputs.push_back ({"PngZeroWidth", "in.png",
+                     writes ("in.png", [png] () { return withPngSize (png (), 0, 192); }),
+                     "zero width"});
+  inputs.push_back ({"PngCorruptPixels", "in.png",
+                     writes ("in.png", [png] () { return withCorruptPixels (png ()); }),
+                     "corrupt PNG file"});
+  inputs.push_back ({"JpegCutShort", "in.jpg",
+                     writes ("in.jpg",
+                             [jpeg] () {
+                               const std::string bytes = jpeg ();
+                               return bytes.substr (0, bytes.size () / 2);
+                             }),
+                     "truncated JPEG file"});
+  inputs.push_back ({"JpegAbsurdSize", "in.jpg",
+                     writes ("in.jpg", [jpeg] () { return withJpegSize (jpeg (), 65000, 65000); }),
+                     "image too large"});
+  inputs.push_back ({"JpegWithoutEnd", "in.jpg",
+                     writes ("in.jpg",
+                             [jpeg] () {
+                               const std::string bytes = jpeg ();  // the EOI marker cut off
+                               return bytes.substr (0, bytes.size () - 2);
+                             }),
+                     "truncated JPEG file"});
+  inputs.push_back ({"TextNamedJpeg", "in.jpg", writes ("in.jpg", text ("hello, world\n")),
+                     "not a JPEG file"});
+  inputs.push_back ({"PngNamedJpeg", "in.jpg", writes ("in.jpg", png), "holds PNG data"});
+  inputs.push_back ({"JpegNamedPng", "in.png", writes ("in.png", jpeg), "holds JPEG data"});
+  inputs.push_back ({"UnknownExtension", "in.bmp", writes ("in.bmp", png),
+                     "unknown image extension"});
+  addFileInputRows (rows, "image", "Image_", inputs);
+
+  // Working inputs: the circuit diagram as PNG and as JPEG, one pixel, the built-in demo.
+  rows.push_back (workingFileRow ("Image_SmallPng", "image", "in.png",
+                                  [] (const Scratch& s) { s.copyShared ("circuit.png", "in.png"); },
+                                  "", kImageOutputs));
+  rows.push_back (workingFileRow ("Image_SmallJpeg", "image", "in.jpg",
+                                  [] (const Scratch& s) { s.copyShared ("circuit.jpg", "in.jpg"); },
+                                  "", kImageOutputs));
+  rows.push_back (workingFileRow ("Image_OnePixel", "image", "in.png",
+                                  [] (const Scratch& s) { s.copyShared ("pixel.png", "in.png"); },
+                                  "", kImageOutputs));
+  rows.push_back ({"Image_DemoCircuit", "image", 0, [] (const Scratch& s) {
+                     Case c;
+                     c.arguments = "--demo circuit --output " + s.arg ("out") + " --threads 1";
+                     c.outputs = kImageOutputs;
+                     c.outputs.push_back ("out/input.png");
+                     c.output_folder = "out";
+                     return c;
+                   }});
+}
+
+// Meshes (pcl_symmetry_mesh): OFF, OBJ, PLY (ASCII and binary), STL (ASCII and binary).
+
+const std::vector<std::string> kMeshOutputs = {"out/face_labels.txt", "out/instances.ply",
+                                               "out/symmetry.json"};
+
+/** A triangle mesh to write: vertices, and faces of indices from 0. */
+struct MeshData
+{
+  std::vector<Point> vertices;
+  std::vector<std::array<int, 3>> faces;
+};
+
+/** Two copies of a 1 x 2 x 3 box, 5 apart along x: 8 vertices and 12 triangles each, wound
+  * outwards; corner (x, y, z) in {0, 1}^3 of a copy is its vertex 4x + 2y + z. */
+MeshData
+twoBoxes ()
+{
+  const int triangles[12][3] = {{0, 1, 3}, {0, 3, 2}, {4, 6, 7}, {4, 7, 5}, {0, 4, 5}, {0, 5, 1},
+                                {2, 3, 7}, {2, 7, 6}, {0, 2, 6}, {0, 6, 4}, {1, 5, 7}, {1, 7, 3}};
+  MeshData mesh;
+  for (int copy = 0; copy < 2; ++copy) {
+    const int first = static_cast<int> (mesh.vertices.size ());
+    for (int x = 0; x < 2; ++x)
+      for (int y = 0; y < 2; ++y)
+        for (int z = 0; z < 2; ++z)
+          mesh.vertices.push_back ({x + 5.0 * copy, 2.0 * y, 3.0 * z});
+    for (const auto& t : triangles)
+      mesh.faces.push_back ({first + t[0], first + t[1], first + t[2]});
+  }
+  return mesh;
+}
+
+/** twoBoxes () with a fin on each box: a triangle on the edge from corner (0, 0, 0) to
+  * (1, 0, 0), which two box triangles share already: three triangles on one edge. */
+MeshData
+finnedBoxes ()
+{
+  MeshData mesh = twoBoxes ();
+  for (const int first : {0, 8}) {
+    mesh.vertices.push_back ({mesh.vertices[first][0] + 0.5, -1.0, -1.0});
+    mesh.faces.push_back ({first, first + 4, static_cast<int> (mesh.vertices.size ()) - 1});
+  }
+  return mesh;
+}
+
+/** twoBoxes () with vertex \a index replaced by \a point. */
+MeshData
+boxesWithVertex (int index, const Point& point)
+{
+  MeshData mesh = twoBoxes ();
+  mesh.vertices[static_cast<std::size_t> (index)] = point;
+  return mesh;
+}
+
+/** twoBoxes () with the last corner of face \a face replaced by \a index. */
+MeshData
+boxesWithCorner (int face, int index)
+{
+  MeshData mesh = twoBoxes ();
+  mesh.faces[static_cast<std::size_t> (face)][2] = index;
+  return mesh;
+}
+
+/** twoBoxes () without faces: the vertices alone. */
+MeshData
+boxCorners ()
+{
+  MeshData mesh = twoBoxes ();
+  mesh.faces.clear ();
+  return mesh;
+}
+
+std::string
+pointText (const Point& p)
+{
+  return number (p[0]) + " " + number (p[1]) + " " + number (p[2]);
+}
+
+std::string
+offText (const MeshData& mesh)
+{
+  std::string text = "OFF\n" + std::to_string (mesh.vertices.size ()) + " " +
+                     std::to_string (mesh.faces.size ()) + " 0\n";
+  for (const Point& p : mesh.vertices)
+    text += pointText (p) + "\n";
+  for (const auto& f : mesh.faces)
+    text += "3 " + std::to_string (f[0]) + " " + std::to_string (f[1]) + " " +
+            std::to_string (f[2]) + "\n";
+  return text;
+}
+
+std::string
+objText (const MeshData& mesh)
+{
+  std::string text = "# two boxes\n";
+  for (const Point& p : mesh.vertices)
+    text += "v " + pointText (p) + "\n";
+  for (const auto& f : mesh.faces)
+    text += "f " + std::to_string (f[0] + 1) + " " + std::to_string (f[1] + 1) + " " +
+            std::to_string (f[2] + 1) + "\n";
+  return text;
+}
+
+std::string
+plyHeader (const MeshData& mesh, const std::string& format)
+{
+  return "ply\nformat " + format + " 1.0\nelement vertex " +
+         std::to_string (mesh.vertices.size ()) +
+         "\nproperty float x\nproperty float y\nproperty float z\nelement face " +
+         std::to_string (mesh.faces.size ()) +
+         "\nproperty list uchar int vertex_indices\nend_header\n";
+}
+
+std::string
+plyText (const MeshData& mesh)
+{
+  std::string text = plyHeader (mesh, "ascii");
+  for (const Point& p : mesh.vertices)
+    text += pointText (p) + "\n";
+  for (const auto& f : mesh.faces)
+    text += "3 " + std::to_string (f[0]) + " " + std::to_string (f[1]) + " " +
+            std::to_string (f[2]) + "\n";
+  return text;
+}
+
+/** \a value's \a size low bytes, least significant first. */
+void
+appendLittleEndian (std::string& bytes, std::uint32_t value, std::size_t size = 4)
+{
+  for (std::size_t i = 0; i < size; ++i)
+    bytes += static_cast<char> ((value >> (8 * i)) & 0xFFu);
+}
+
+void
+appendFloat (std::string& bytes, double value)
+{
+  const float f = static_cast<float> (value);
+  std::uint32_t bits = 0;
+  std::memcpy (&bits, &f, sizeof (bits));
+  appendLittleEndian (bytes, bits);
+}
+
+std::string
+plyBinaryBytes (const MeshData& mesh)
+{
+  std::string bytes = plyHeader (mesh, "binary_little_endian");
+  for (const Point& p : mesh.vertices)
+    for (const double coordinate : p)
+      appendFloat (bytes, coordinate);
+  for (const auto& f : mesh.faces) {
+    bytes += '\x03';
+    for (const int index : f)
+      appendLittleEndian (bytes, static_cast<std::uint32_t> (index));
+  }
+  return bytes;
+}
+
+std::string
+stlAsciiText (const MeshData& mesh)
+{
+  std::string text = "solid boxes\n";
+  for (const auto& f : mesh.faces) {
+    text += "facet normal 0 0 0\nouter loop\n";
+    for (const int index : f)
+      text += "vertex " + pointText (mesh.vertices[static_cast<std::size_t> (index)]) + "\n";
+    text += "endloop\nendfacet\n";
+  }
+  return text + "endsolid boxes\n";
+}
+
+std::string
+stlBinaryBytes (const MeshData& mesh)
+{
+  std::string bytes (80, ' ');
+  bytes.replace (0, 10, "two boxes ");
+  appendLittleEndian (bytes, static_cast<std::uint32_t> (mesh.faces.size ()));
+  for (const auto& f : mesh.faces) {
+    for (int i = 0; i < 3; ++i)
+      appendFloat (bytes, 0.0);  // the normal: unused
+    for (const int index : f)
+      for (const double coordinate : mesh.vertices[static_cast<std::size_t> (index)])
+        appendFloat (bytes, coordinate);
+    appendLittleEndian (bytes, 0, 2);
+  }
+  return bytes;
+}
+
+void
+addMeshRows (std::vector<Row>& rows)
+{
+  const auto text = [] (std::string t) { return [t] () { return t; }; };
+  // \a mesh written by \a format (offText, plyBinaryBytes, ...).
+  const auto as = [] (std::string (*format) (const MeshData&), const MeshData& mesh) {
+    return std::function<std::string ()> ([format, mesh] () { return format (mesh); });
+  };
+  const auto cut = [] (std::function<std::string ()> contents, std::size_t bytes) {
+    return [contents, bytes] () {
+      const std::string all = contents ();
+      return all.substr (0, all.size () - bytes);
+    };
+  };
+  const std::string triangle_ply_header =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty "
+      "float z\nelement face 1\nproperty list uchar int vertex_indices\n";
+  std::vector<FileInput> inputs;
+  addUnreadableInputs (inputs, "in.off", as (offText, twoBoxes ()), "no such file");
+  inputs.push_back ({"EmptyStlFile", "in.stl", writes ("in.stl", text ("")), "empty"});
+
+  // OFF.
+  inputs.push_back ({"OffBadHeader", "in.off",
+                     writes ("in.off", text ("OFX\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")),
+                     "line 1"});
+  inputs.push_back ({"OffNotANumber", "in.off",
+                     writes ("in.off", text ("OFF\n3 1 0\n0 0 0\n1 q 0\n0 1 0\n3 0 1 2\n")),
+                     "line 4"});
+  inputs.push_back ({"OffTruncatedVertices", "in.off",
+                     writes ("in.off", text ("OFF\n30 1 0\n0 0 0\n1 0 0\n0 1 0\n")), "3 of 30"});
+  inputs.push_back ({"OffTruncatedFaces", "in.off",
+                     writes ("in.off", [] () {
+                       const std::string all = offText (twoBoxes ());  // the last face cut off
+                       return all.substr (0, all.rfind ('\n', all.size () - 2) + 1);
+                     }),
+                     "23 of 24 faces"});
+  inputs.push_back ({"OffFaceIndexOutOfRange", "in.off",
+                     writes ("in.off", as (offText, boxesWithCorner (5, 99))),
+                     "'99' is out of range"});
+  inputs.push_back ({"OffNaNVertex", "in.off",
+                     writes ("in.off", as (offText, boxesWithVertex (3, {kNaN, 0, 0}))),
+                     "not a finite number"});
+  inputs.push_back ({"OffInfinityVertex", "in.off",
+                     writes ("in.off", as (offText, boxesWithVertex (3, {0, kInf, 0}))),
+                     "not a finite number"});
+  inputs.push_back ({"OffZeroFaces", "in.off",
+                     writes ("in.off", as (offText, boxCorners ())), "no faces"});
+
+  // OBJ.
+  inputs.push_back ({"ObjNotANumber", "in.obj", writes ("in.obj", text ("v 0 0 0\nv 1 x 0\n")),
+                     "line 2"});
+  inputs.push_back ({"ObjFaceIndexOutOfRange", "in.obj",  // objText counts from 1: 99
+                     writes ("in.obj", as (objText, boxesWithCorner (5, 98))),
+                     "'99' is out of range"});
+  inputs.push_back ({"ObjTruncatedFace", "in.obj",
+                     writes ("in.obj", text ("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2")), "line 4"});
+  inputs.push_back ({"ObjNaNVertex", "in.obj",
+                     writes ("in.obj", as (objText, boxesWithVertex (3, {kNaN, 0, 0}))),
+                     "not a finite number"});
+  inputs.push_back ({"ObjZeroFaces", "in.obj",
+                     writes ("in.obj", as (objText, boxCorners ())), "no faces"});
+
+  // PLY, ASCII and binary.
+  inputs.push_back ({"PlyNotPly", "in.ply",
+                     writes ("in.ply", text ("plx\nformat ascii 1.0\nend_header\n")),
+                     "not a PLY file"});
+  inputs.push_back ({"PlyHeaderWithoutEnd", "in.ply",
+                     writes ("in.ply", text (triangle_ply_header + "0 0 0\n")), "end_header"});
+  inputs.push_back ({"PlyHeaderBadCount", "in.ply",
+                     writes ("in.ply", text ("ply\nformat ascii 1.0\nelement vertex three\n"
+                                             "property float x\nend_header\n")),
+                     "'three'"});
+  inputs.push_back ({"PlyNotANumber", "in.ply",
+                     writes ("in.ply", text (triangle_ply_header +
+                                             "end_header\n0 0 0\n1 q 0\n0 1 0\n3 0 1 2\n")),
+                     "line 11"});
+  inputs.push_back ({"PlyTruncatedFaces", "in.ply",
+                     writes ("in.ply", [] () {
+                       // The header of the two boxes, their vertices, no face.
+                       const std::string vertices = plyText (boxCorners ()).substr (
+                           plyHeader (boxCorners (), "ascii").size ());
+                       return plyHeader (twoBoxes (), "ascii") + vertices;
+                     }),
+                     "0 of 24 face elements"});
+  inputs.push_back ({"PlyTruncatedFace", "in.ply",
+                     writes ("in.ply", text (triangle_ply_header +
+                                             "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1\n")),
+                     "line 13"});
+  inputs.push_back ({"PlyFaceIndexOutOfRange", "in.ply",
+                     writes ("in.ply", as (plyText, boxesWithCorner (5, 99))),
+                     "vertex 99"});
+  inputs.push_back ({"PlyNaNVertex", "in.ply",
+                     writes ("in.ply", as (plyText, boxesWithVertex (3, {kNaN, 0, 0}))),
+                     "not finite"});
+  inputs.push_back ({"PlyZeroFaces", "in.ply",
+                     writes ("in.ply", as (plyText, boxCorners ())), "no faces"});
+  inputs.push_back ({"PlyBinaryTruncatedVertices", "in.ply",
+                     writes ("in.ply", [] () {
+                       const MeshData mesh = twoBoxes ();
+                       return plyHeader (mesh, "binary_little_endian") + std::string (100, '\0');
+                     }),
+                     "truncated"});
+  inputs.push_back ({"PlyBinaryTruncatedFaces", "in.ply",
+                     writes ("in.ply", cut (as (plyBinaryBytes, twoBoxes ()), 4)),
+                     ""});
+  inputs.push_back ({"PlyBinaryFaceIndexOutOfRange", "in.ply",
+                     writes ("in.ply", as (plyBinaryBytes, boxesWithCorner (5, 99))),
+                     "vertex 99"});
+
+  // STL, ASCII and binary.
+  inputs.push_back ({"StlAsciiMissingVertex", "in.stl",
+                     writes ("in.stl", text ("solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 "
+                                             "0\nvertex 1 0 0\nendloop\nendfacet\nendsolid x\n")),
+                     "line 6"});
+  inputs.push_back ({"StlAsciiTruncated", "in.stl",
+                     writes ("in.stl", text ("solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 "
+                                             "0\nvertex 1 0 0\nvertex 0 1 0\nendloop\n")),
+                     "endfacet"});
+  inputs.push_back ({"StlAsciiNotANumber", "in.stl",
+                     writes ("in.stl", text ("solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 "
+                                             "0\nvertex 1 q 0\nvertex 0 1 0\nendloop\nendfacet\n"
+                                             "endsolid x\n")),
+                     "line 5"});
+  inputs.push_back ({"StlAsciiNaNVertex", "in.stl",
+                     writes ("in.stl", as (stlAsciiText, boxesWithVertex (3, {kNaN, 0, 0}))),
+                     "not a finite number"});
+  inputs.push_back ({"StlTooShort", "in.stl", writes ("in.stl", text (std::string (40, '\0'))),
+                     "STL"});
+  inputs.push_back ({"StlBinaryTruncated", "in.stl",
+                     writes ("in.stl", cut (as (stlBinaryBytes, twoBoxes ()), 100)),
+                     "24 triangles"});
+  inputs.push_back ({"StlBinaryNaNVertex", "in.stl",
+                     writes ("in.stl", as (stlBinaryBytes, boxesWithVertex (3, {kNaN, 0, 0}))),
+                     "not finite"});
+  inputs.push_back ({"StlBinaryZeroTriangles", "in.stl",
+                     writes ("in.stl", as (stlBinaryBytes, boxCorners ())),
+                     "no faces"});
+
+  // Not a mesh, or not a mesh the app can use.
+  inputs.push_back ({"UnknownExtension", "in.abc", writes ("in.abc", as (offText, twoBoxes ())),
+                     "unknown extension"});
+  inputs.push_back ({"PointCloud", "in.xyz",
+                     writes ("in.xyz", [] () { return xyzText (twoBoxes ().vertices); }),
+                     "no faces"});
+  inputs.push_back ({"NonManifold", "in.off", writes ("in.off", as (offText, finnedBoxes ())),
+                     "not manifold"});
+  addFileInputRows (rows, "mesh", "Mesh_", inputs);
+
+  // Working inputs: the two boxes in every format, and the finned boxes when allowed.
+  const auto boxes = [] (const std::string& file, std::string (*format) (const MeshData&)) {
+    return [file, format] (const Scratch& s) { s.write (file, format (twoBoxes ())); };
+  };
+  rows.push_back (workingFileRow ("Mesh_TwoBoxesOff", "mesh", "in.off", boxes ("in.off", offText),
+                                  "", kMeshOutputs));
+  rows.push_back (workingFileRow ("Mesh_TwoBoxesObj", "mesh", "in.obj", boxes ("in.obj", objText),
+                                  "", kMeshOutputs));
+  rows.push_back (workingFileRow ("Mesh_TwoBoxesAsciiPly", "mesh", "in.ply",
+                                  boxes ("in.ply", plyText), "", kMeshOutputs));
+  rows.push_back (workingFileRow ("Mesh_TwoBoxesBinaryPly", "mesh", "in.ply",
+                                  boxes ("in.ply", plyBinaryBytes), "", kMeshOutputs));
+  rows.push_back (workingFileRow ("Mesh_TwoBoxesAsciiStl", "mesh", "in.stl",
+                                  boxes ("in.stl", stlAsciiText), "", kMeshOutputs));
+  rows.push_back (workingFileRow ("Mesh_TwoBoxesBinaryStl", "mesh", "in.stl",
+                                  boxes ("in.stl", stlBinaryBytes), "", kMeshOutputs));
+  rows.push_back (workingFileRow (
+      "Mesh_OneTriangle", "mesh", "in.off",
+      [] (const Scratch& s) { s.write ("in.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"); },
+      "", kMeshOutputs));
+  rows.push_back (workingFileRow (
+      "Mesh_NonManifoldAllowed", "mesh", "in.off",
+      [] (const Scratch& s) { s.write ("in.off", offText (finnedBoxes ())); },
+      "--allow-non-manifold", kMeshOutputs));
+}
+
+// ---------------------------------------------------------------------------------------
 // Parameters: impossible values on the command line (exit 2) or in a --config file (exit 1).
 
 void
@@ -1042,6 +1694,86 @@ addParameterRows (std::vector<Row>& rows)
                        c.mention = option.mention;
                        return c;
                      }});
+
+  // pcl_symmetry_image, on the small circuit diagram (PNG): the options before any work.
+  const std::vector<Option> image_options = {
+      {"ZeroRings", "", "--rings 0", "--rings"},
+      {"TooManyRings", "", "--rings 17", "--rings"},
+      {"ZeroDescriptorRadius", "", "--descriptor-radius 0", "--descriptor-radius"},
+      {"NegativeDescriptorRadius", "", "--descriptor-radius -3", "--descriptor-radius"},
+      {"NaNDescriptorRadius", "", "--descriptor-radius nan", "--descriptor-radius"},
+      {"InfiniteDescriptorRadius", "", "--descriptor-radius inf", "--descriptor-radius"},
+      {"ZeroPositionTolerance", "", "--position-tolerance 0", "--position-tolerance"},
+      {"NegativePositionTolerance", "", "--position-tolerance -1", "--position-tolerance"},
+      {"NaNPositionTolerance", "", "--position-tolerance nan", "--position-tolerance"},
+      {"InfinitePositionTolerance", "", "--position-tolerance inf", "--position-tolerance"},
+      {"ZeroDescriptorTolerance", "", "--descriptor-tolerance 0", "--descriptor-tolerance"},
+      {"NegativeDescriptorTolerance", "", "--descriptor-tolerance -0.1", "--descriptor-tolerance"},
+      {"NaNDescriptorTolerance", "", "--descriptor-tolerance nan", "--descriptor-tolerance"},
+      {"InfiniteDescriptorTolerance", "", "--descriptor-tolerance inf", "--descriptor-tolerance"},
+      {"NegativeColourTolerance", "", "--colour-tolerance -1", "--colour-tolerance"},
+      {"NaNColourTolerance", "", "--colour-tolerance nan", "--colour-tolerance"},
+      {"BackgroundMarginBelowMinusOne", "", "--background-margin -2", "--background-margin"},
+      {"ZeroIterations", "", "--iterations 0", "--iterations"},
+      {"NegativeIterations", "", "--iterations -5", "--iterations"},
+      {"ZeroPasses", "", "--passes 0", "--passes"},
+      {"NegativeSeed", "", "--seed -1", "--seed"},
+      {"ZeroThreads", "", "--threads 0", "--threads"},
+      {"ThousandThreads", "", "--threads 1000", "--threads"},
+      {"UnknownDemo", "", "--demo castle", "castle"},
+      {"InputAndDemo", "", "--demo circuit", "--demo"},
+  };
+  for (const Option& option : image_options)
+    rows.push_back ({"Image_" + option.name, "image", 2, [option] (const Scratch& s) {
+                       s.copyShared ("circuit.png", "in.png");
+                       Case c;
+                       c.arguments = s.arg ("in.png") + " " + option.arguments + " --output " +
+                                     s.arg ("out");
+                       c.mention = option.mention;
+                       return c;
+                     }});
+  rows.push_back ({"Image_NoInput", "image", 2, [] (const Scratch& s) {
+                     Case c;
+                     c.arguments = "--output " + s.arg ("out");
+                     c.mention = "INPUT";
+                     return c;
+                   }});
+
+  // pcl_symmetry_mesh, on the two boxes (OFF).
+  const std::vector<Option> mesh_options = {
+      {"ZeroExactTolerance", "", "--exact-tolerance 0", "--exact-tolerance"},
+      {"NegativeExactTolerance", "", "--exact-tolerance -0.001", "--exact-tolerance"},
+      {"NaNExactTolerance", "", "--exact-tolerance nan", "--exact-tolerance"},
+      {"InfiniteExactTolerance", "", "--exact-tolerance inf", "--exact-tolerance"},
+      {"ZeroPlanarAngle", "", "--planar-angle 0", "--planar-angle"},
+      {"NegativePlanarAngle", "", "--planar-angle -5", "--planar-angle"},
+      {"NaNPlanarAngle", "", "--planar-angle nan", "--planar-angle"},
+      {"InfinitePlanarAngle", "", "--planar-angle inf", "--planar-angle"},
+      {"PlanarAngleOver90", "", "--planar-angle 1000", "--planar-angle"},
+      {"ZeroMinTriangles", "", "--min-triangles 0", "--min-triangles"},
+      {"NegativeMinTriangles", "", "--min-triangles -4", "--min-triangles"},
+      {"ZeroIterations", "", "--iterations 0", "--iterations"},
+      {"NegativeIterations", "", "--iterations -5", "--iterations"},
+      {"NaNIterations", "", "--iterations nan", "--iterations"},
+      {"NegativeSeed", "", "--seed -1", "--seed"},
+      {"ZeroThreads", "", "--threads 0", "--threads"},
+      {"ThousandThreads", "", "--threads 1000", "--threads"},
+  };
+  for (const Option& option : mesh_options)
+    rows.push_back ({"Mesh_" + option.name, "mesh", 2, [option] (const Scratch& s) {
+                       s.write ("in.off", offText (twoBoxes ()));
+                       Case c;
+                       c.arguments = s.arg ("in.off") + " " + option.arguments + " --output " +
+                                     s.arg ("out");
+                       c.mention = option.mention;
+                       return c;
+                     }});
+  rows.push_back ({"Mesh_NoInput", "mesh", 2, [] (const Scratch& s) {
+                     Case c;
+                     c.arguments = "--output " + s.arg ("out");
+                     c.mention = "INPUT";
+                     return c;
+                   }});
 }
 
 // ---------------------------------------------------------------------------------------
@@ -1087,6 +1819,18 @@ addOutputRows (std::vector<Row>& rows)
        },
        "--output", "out.pcd", false},
       {"generate", "Generate_", [] (const Scratch&) { return std::string ("parts --points 500"); },
+       "--output", "out", true},
+      {"image", "Image_",
+       [] (const Scratch& s) {
+         s.copyShared ("circuit.png", "in.png");
+         return s.arg ("in.png") + " --threads 1";
+       },
+       "--output", "out", true},
+      {"mesh", "Mesh_",
+       [] (const Scratch& s) {
+         s.write ("in.off", offText (twoBoxes ()));
+         return s.arg ("in.off") + " --threads 1";
+       },
        "--output", "out", true},
   };
   for (const Writer& w : writers) {
@@ -1205,6 +1949,42 @@ addOutputRows (std::vector<Row>& rows)
                      c.mention = "overwrite";
                      return c;
                    }});
+  rows.push_back ({"Image_OutputEqualsInput", "image", 1, [] (const Scratch& s) {
+                     s.copyShared ("circuit.png", "in.png");
+                     Case c;
+                     c.arguments = s.arg ("in.png") + " --output " + s.arg ("in.png");
+                     c.mention_file = "in.png";
+                     c.mention = "not a directory";
+                     return c;
+                   }});
+  rows.push_back ({"Image_OutputFolderHoldsTheInput", "image", 1, [] (const Scratch& s) {
+                     // The input is in out/, where labels.png goes: a run would replace it.
+                     s.copyShared ("circuit.png", "out/labels.png");
+                     Case c;
+                     c.arguments = s.arg ("out/labels.png") + " --output " + s.arg ("out") +
+                                   " --threads 1";
+                     c.mention_file = "out/labels.png";
+                     c.mention = "overwrite";
+                     return c;
+                   }});
+  rows.push_back ({"Mesh_OutputEqualsInput", "mesh", 1, [] (const Scratch& s) {
+                     s.write ("in.off", offText (twoBoxes ()));
+                     Case c;
+                     c.arguments = s.arg ("in.off") + " --output " + s.arg ("in.off");
+                     c.mention_file = "in.off";
+                     c.mention = "not a directory";
+                     return c;
+                   }});
+  rows.push_back ({"Mesh_OutputFolderHoldsTheInput", "mesh", 1, [] (const Scratch& s) {
+                     // The input is in out/, where instances.ply goes: a run would replace it.
+                     s.write ("out/instances.ply", plyText (twoBoxes ()));
+                     Case c;
+                     c.arguments = s.arg ("out/instances.ply") + " --output " + s.arg ("out") +
+                                   " --threads 1";
+                     c.mention_file = "out/instances.ply";
+                     c.mention = "overwrite";
+                     return c;
+                   }});
   // A failed run leaves an existing output as it was.
   rows.push_back ({"Compress_FailureKeepsTheOldOutput", "compress", 1, [] (const Scratch& s) {
                      s.copyShared ("scene", "scene");
@@ -1224,6 +2004,27 @@ addOutputRows (std::vector<Row>& rows)
                      c.mention_file = "in.pcd";
                      return c;
                    }});
+  rows.push_back ({"Image_FailureKeepsTheOldOutput", "image", 1, [] (const Scratch& s) {
+                     for (const std::string& name : kImageOutputs)
+                       s.write (name, "the previous result\n");
+                     const std::string png = sharedBytes ("circuit.png");
+                     s.write ("in.png", png.substr (0, png.size () / 2));
+                     Case c;
+                     c.arguments = s.arg ("in.png") + " --output " + s.arg ("out") + " --threads 1";
+                     c.mention_file = "in.png";
+                     return c;
+                   }});
+  rows.push_back ({"Mesh_FailureKeepsTheOldOutput", "mesh", 1, [] (const Scratch& s) {
+                     // Refused by the detector (after reading): not manifold.
+                     for (const std::string& name : kMeshOutputs)
+                       s.write (name, "the previous result\n");
+                     s.write ("in.off", offText (finnedBoxes ()));
+                     Case c;
+                     c.arguments = s.arg ("in.off") + " --output " + s.arg ("out") + " --threads 1";
+                     c.mention_file = "in.off";
+                     c.mention = "not manifold";
+                     return c;
+                   }});
 }
 
 std::vector<Row>
@@ -1233,6 +2034,8 @@ allRows ()
   addScanRows (rows);
   addSymmetryRows (rows);
   addPsymRows (rows);
+  addImageRows (rows);
+  addMeshRows (rows);
   addParameterRows (rows);
   addOutputRows (rows);
   return rows;
@@ -1262,7 +2065,7 @@ execute (const Row& row)
   Outcome o;
   const auto app = app_paths.find (row.app);
   if (app == app_paths.end () || !fs::exists (app->second)) {
-    o.skip = "pass the path of pcl_symmetry_" + row.app + " on the command line";
+    o.skip = "pass " + row.app + "=PATH of pcl_symmetry_" + row.app + " on the command line";
     return o;
   }
   const ScratchFolder dir (row.name);
@@ -1348,6 +2151,13 @@ public:
     pcl_symmetry::writeSymmetryFile ((shared->dir / "geo/symmetry.json").string (),
                                      sceneTruth (kGeoShift), true);
     compress ("geo/scan.xyz", "geo/symmetry.json", "geo.psym");
+    // The images: a small circuit diagram as PNG and as JPEG, and a PNG of one pixel.
+    const pcl_symmetry::RgbImage circuit = smallCircuit ();
+    pcl_symmetry::writePng ((shared->dir / "circuit.png").string (), circuit);
+    writeBytes ((shared->dir / "circuit.jpg").string (), jpegBytes (circuit));
+    pcl_symmetry::RgbImage pixel (1, 1);
+    pixel[0].rgba = 0xFF336699u;
+    pcl_symmetry::writePng ((shared->dir / "pixel.png").string (), pixel);
 
     // Run the selected rows (--gtest_filter) ahead, two at a time.
     std::vector<const Row*> selected;
@@ -1483,12 +2293,26 @@ int
 main (int argc, char** argv)
 {
   ::testing::InitGoogleTest (&argc, argv);
-  const char* const names[] = {"detect",   "compress", "decompress", "reconstruct",
-                               "evaluate", "generate", "viewer"};
-  for (int i = 1; i < argc && i <= 7; ++i)
-    app_paths[names[i - 1]] = argv[i];
-  if (argc < 7)
-    std::cerr << "usage: test_bad_input DETECT COMPRESS DECOMPRESS RECONSTRUCT EVALUATE GENERATE "
-                 "[VIEWER] (the paths of the apps; rows of missing apps are skipped)\n";
+  const std::vector<std::string> names = {"detect",   "compress", "decompress", "reconstruct",
+                                          "evaluate", "generate", "viewer",     "image",
+                                          "mesh"};
+  const char* const usage =
+      "usage: test_bad_input NAME=PATH... (the apps' paths; NAME: detect compress decompress "
+      "reconstruct evaluate generate viewer image mesh; the rows of an app not given are "
+      "skipped)\n";
+  for (int i = 1; i < argc; ++i) {
+    const std::string argument = argv[i];
+    const std::size_t equals = argument.find ('=');
+    const std::string name = argument.substr (0, equals);
+    if (equals == std::string::npos ||
+        std::find (names.begin (), names.end (), name) == names.end ()) {
+      std::cerr << "test_bad_input: not NAME=PATH of a known app: " << argument << "\n"
+                << usage;
+      return 2;
+    }
+    app_paths[name] = argument.substr (equals + 1);
+  }
+  if (argc < 2)
+    std::cerr << usage;
   return RUN_ALL_TESTS ();
 }

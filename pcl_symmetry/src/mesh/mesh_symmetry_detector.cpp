@@ -230,8 +230,10 @@ MeshSymmetryDetector::setParameters (const MeshSymmetryParameters& parameters)
            "weld tolerance = " + std::to_string (parameters.weld_tolerance) + " (must be >= 0)");
   require (std::isfinite (parameters.exact_tolerance) && parameters.exact_tolerance > 0.0,
            "exact tolerance = " + std::to_string (parameters.exact_tolerance) + " (must be > 0)");
-  require (std::isfinite (parameters.planar_angle_deg) && parameters.planar_angle_deg > 0.0,
-           "planar angle = " + std::to_string (parameters.planar_angle_deg) + " (must be > 0)");
+  require (std::isfinite (parameters.planar_angle_deg) && parameters.planar_angle_deg > 0.0 &&
+               parameters.planar_angle_deg <= 90.0,
+           "planar angle = " + std::to_string (parameters.planar_angle_deg) +
+               " (must be in (0, 90] degrees)");
   require (parameters.min_triangles >= 2,
            "min triangles = " + std::to_string (parameters.min_triangles) + " (must be >= 2)");
   require (parameters.iterations >= 1,

@@ -500,14 +500,14 @@ TEST (ReadPly, Errors)
   path = writeIn (dir, "g.ply", ply ("ascii", xyz + faces, "0 0 0\n1 0 0\n0 1 0\n2 0 1\n"));
   EXPECT_INPUT_ERROR (readScan (path), path, "face 0 has 2 vertices, at least 3 are needed");
 
-  // Binary: a truncated vertex block, and a truncated face list that the sizes cannot reveal.
+  // Binary: a truncated vertex block, and a truncated face list, found by walking the lists.
   std::string body = bytesOf (0.0f) + bytesOf (0.0f) + bytesOf (0.0f) + bytesOf (1.0f);
   path = writeIn (dir, "h.ply", ply ("binary_little_endian", xyz, body));
   EXPECT_INPUT_ERROR (readScan (path), path,
                       "PLY header declares 3 vertex elements of at least 12 bytes each, but the file has only 16 bytes");
   body = std::string (36, '\0') + std::string (1, char (3)) + bytesOf (std::int32_t (0));
   path = writeIn (dir, "i.ply", ply ("binary_little_endian", xyz + faces, body));
-  EXPECT_INPUT_ERROR (readScan (path), path, "malformed PLY file (PCL's PLY reader failed)");
+  EXPECT_INPUT_ERROR (readScan (path), path, "PLY data ends inside face 0 of 1 (truncated file?)");
   // A lying count: two billion vertices.
   path = writeIn (dir, "j.ply", ply ("binary_little_endian",
                                   "element vertex 2000000000\nproperty float x\nproperty float y\n"

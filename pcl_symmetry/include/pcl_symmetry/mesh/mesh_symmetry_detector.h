@@ -31,7 +31,8 @@ struct PCL_SYMMETRY_EXPORT MeshSymmetryParameters
     * it again in a canonical way (default true): congruent polygons then get congruent
     * triangulations (ch. 2.7). */
   bool retriangulate_planar = true;
-  /** Angle (degrees) under which adjacent triangles count as coplanar (default 0.1). */
+  /** Angle (degrees) under which adjacent triangles count as coplanar (default 0.1; in
+    * (0, 90]). */
   double planar_angle_deg = 0.1;
   /** false (default): instances are whole parts. A part is a connected component of the
     * welded mesh (an assembly's gear, bolt, ...). The matcher's instances are completed by

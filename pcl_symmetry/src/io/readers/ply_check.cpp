@@ -73,6 +73,7 @@ struct PlyElement
 struct PlyHeader
 {
   bool ascii = false;
+  bool big_endian = false;
   /** The cloud size PCL allocates: obj_info num_cols x num_rows, or the vertex count. */
   std::uint64_t pcl_width = 0;
   std::uint64_t pcl_height = 0;
@@ -114,7 +115,9 @@ parseHeader (std::string_view head, std::uintmax_t file_size, const std::string&
         fail (line_number, "expected \"format <ascii|binary_little_endian|binary_big_endian> 1.0\"");
       if (tokens[1] == "ascii")
         header.ascii = true;
-      else if (tokens[1] != "binary_little_endian" && tokens[1] != "binary_big_endian")
+      else if (tokens[1] == "binary_big_endian")
+        header.big_endian = true;
+      else if (tokens[1] != "binary_little_endian")
         fail (line_number, "unknown format " + quoteToken (tokens[1]));
       if (tokens[2] != "1.0")
         fail (line_number, "unsupported version " + quoteToken (tokens[2]));
@@ -309,6 +312,69 @@ checkBinarySizes (const PlyHeader& header, std::uintmax_t file_size, const std::
   }
 }
 
+/** A list's length: the unsigned or two's complement integer of \a type's size at \a at, in
+  * the file's byte order; -1 for a negative one. */
+long long
+listLength (const char* at, const PlyType& type, bool big_endian)
+{
+  std::uint64_t value = 0;
+  for (std::size_t b = 0; b < type.size; ++b)
+  {
+    const std::size_t byte = big_endian ? b : type.size - 1 - b;
+    value = (value << 8) | static_cast<unsigned char> (at[byte]);
+  }
+  if (type.min < 0 && (value >> (8 * type.size - 1)) != 0)
+    return (-1);
+  return (static_cast<long long> (value));
+}
+
+/** Walk the elements of a binary body with lists (faces), list by list: a body cut inside a
+  * list, or a negative list length, is an error here instead of PCL's reader's console lines
+  * and generic failure. */
+void
+checkBinaryLists (std::string_view body, const PlyHeader& header, const std::string& path)
+{
+  std::size_t at = 0;
+  for (const PlyElement& element : header.elements)
+  {
+    bool has_list = false;
+    for (const PlyProperty& property : element.properties)
+      has_list = has_list || property.is_list;
+    if (!has_list)
+    {
+      at += static_cast<std::size_t> (element.count) * minimumBinarySize (element);
+      continue;
+    }
+    for (std::uint64_t index = 0; index < element.count; ++index)
+      for (const PlyProperty& property : element.properties)
+      {
+        const auto truncated = [&] {
+          throw InputError (path + ": PLY data ends inside " + element.name + " " +
+                            std::to_string (index) + " of " + std::to_string (element.count) +
+                            " (truncated file?)");
+        };
+        if (!property.is_list)
+        {
+          if (body.size () - std::min (at, body.size ()) < property.type.size)
+            truncated ();
+          at += property.type.size;
+          continue;
+        }
+        if (body.size () - std::min (at, body.size ()) < property.count_type.size)
+          truncated ();
+        const long long length = listLength (body.data () + at, property.count_type, header.big_endian);
+        if (length < 0)
+          throw InputError (path + ": PLY " + element.name + " " + std::to_string (index) +
+                            ": negative length of list '" + property.name + "'");
+        at += property.count_type.size;
+        const std::uint64_t bytes = static_cast<std::uint64_t> (length) * property.type.size;
+        if (body.size () - std::min (at, body.size ()) < bytes)
+          truncated ();
+        at += static_cast<std::size_t> (bytes);
+      }
+  }
+}
+
 bool
 isValidValue (std::string_view token, const PlyType& type)
 {
@@ -405,6 +471,16 @@ checkPlyFile (const std::string& path, std::uintmax_t file_size)
   else
   {
     checkBinarySizes (header, file_size, path);
+    bool has_list = false;
+    for (const PlyElement& element : header.elements)
+      for (const PlyProperty& property : element.properties)
+        has_list = has_list || property.is_list;
+    if (has_list) // lists have no fixed size: walk them (meshes, small next to clouds)
+    {
+      const std::string bytes = readFileBytes (path);
+      checkBinaryLists (std::string_view (bytes).substr (std::min (header.size, bytes.size ())),
+                        header, path);
+    }
   }
 }
 
