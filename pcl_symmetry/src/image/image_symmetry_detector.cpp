@@ -393,10 +393,11 @@ ImageSymmetryDetector::detect (const RgbImage& image) const
       return fail (cancelled () ? "cancelled" : "the matcher did not run");
     symmetry.timings_ms["matching"] += msSince (start);
 
-    // 4. Growing on the pixel grid, set after set, those with more instances first: a pixel
-    // joins when most instances agree, so the larger set grows the cleaner instances (two
-    // copies of a symbol agree also on the wiring both happen to have), and the smaller sets
-    // the matcher found besides it would take pixels that belong to it.
+    // 4.-5. Motions checked on the pixels, growing on the pixel grid, set after set, those
+    // with more instances first: a pixel joins when most instances agree, so the larger set
+    // grows the cleaner instances (two copies of a symbol agree also on the wiring both happen
+    // to have), and the smaller sets the matcher found besides it would take pixels that
+    // belong to it.
     start = std::chrono::steady_clock::now ();
     const std::size_t sets_before = symmetry.instance_sets.size ();
     std::vector<const InstanceSet*> by_size;
