@@ -113,7 +113,11 @@ readDetectionOutput (const std::string& dir)
   for (const char* field : {"x", "y", "z", "label"})
     if (pcl::getFieldIndex (header, field) < 0)
       throw InputError (labels_path + ": has no field \"" + field + "\"");
-  if (reader.read (labels_path, output.labels) != 0)
+  // No points: nothing to read (PCL 1.13's conversion takes &cloud[0] of the empty cloud,
+  // undefined behaviour that UBSan reports).
+  if (static_cast<std::uint64_t> (header.width) * header.height == 0)
+    output.labels.clear ();
+  else if (reader.read (labels_path, output.labels) != 0)
     throw InputError (labels_path + ": cannot read the point data");
 
   const std::size_t expected = output.symmetry.num_input_points;
