@@ -1,6 +1,7 @@
 #include <pcl_symmetry/common/errors.h>
 #include <pcl_symmetry/mesh/weld_vertices.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -27,7 +28,10 @@ struct CellHash
   std::size_t
   operator() (const CellKey& key) const
   {
-    return static_cast<std::size_t> (key.x * 73856093LL ^ key.y * 19349663LL ^ key.z * 83492791LL);
+    // In unsigned arithmetic, which wraps (a signed product overflows: undefined).
+    return static_cast<std::size_t> (static_cast<std::uint64_t> (key.x) * 73856093ULL ^
+                                     static_cast<std::uint64_t> (key.y) * 19349663ULL ^
+                                     static_cast<std::uint64_t> (key.z) * 83492791ULL);
   }
 };
 
@@ -50,9 +54,13 @@ weldVertices (TriangleMesh& mesh, double tolerance)
       std::memcpy (&key.z, &p.z (), sizeof (double));
       return key;
     }
-    return CellKey{static_cast<std::int64_t> (std::floor (p.x () / cell)),
-                   static_cast<std::int64_t> (std::floor (p.y () / cell)),
-                   static_cast<std::int64_t> (std::floor (p.z () / cell))};
+    // Cells beyond +-4.6e18 (a tolerance tiny against the coordinates) share the last cell, so
+    // that neither the conversion nor the neighbours' key + 1 overflows.
+    const auto index = [cell] (double v) {
+      const double limit = 4.6e18;
+      return static_cast<std::int64_t> (std::clamp (std::floor (v / cell), -limit, limit));
+    };
+    return CellKey{index (p.x ()), index (p.y ()), index (p.z ())};
   };
   std::unordered_map<CellKey, std::vector<int>, CellHash> grid;
   grid.reserve (n);
