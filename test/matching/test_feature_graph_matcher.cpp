@@ -603,6 +603,40 @@ TEST_F (FeatureGraphMatcherTest, LatticeOfCellsGivesOneInstancePerCell)
   }
 }
 
+TEST_F (FeatureGraphMatcherTest, LargeLatticeFindsEveryCell)
+{
+  // 12 x 8 cells: more instances than feature expansion tries every proposal against, so the
+  // sites come from a spread of instances and are ranked on a sample of them. Every cell must
+  // still be one instance with its true motion and the whole motif.
+  const int columns = 12, rows = 8, cells = columns * rows;
+  std::vector<Eigen::Matrix4d> truth;
+  for (int r = 0; r < rows; ++r)
+    for (int c = 0; c < columns; ++c)
+      truth.push_back (translation (1.6 * c, 1.4 * r, 0.0));
+  for (const std::uint32_t seed : {10u, 11u, 12u}) {
+    SCOPED_TRACE ("scene seed " + std::to_string (seed));
+    ConstellationOptions options;
+    options.seed = seed;
+    options.motif_features = 8;
+    options.surface_normals = true;
+    const ConstellationScene scene = buildConstellationScene (truth, options);
+    const auto graph = makeGraph (scene, 20);
+    FeatureGraphMatcher matcher;
+    const MatchRun run = runMatcher (matcher, graph);
+    SCOPED_TRACE (describe (scene, *graph, run.result));
+    ASSERT_TRUE (run.ok);
+    expectWellFormed (run.result, *graph, matcher);
+    const int main = largestSet (run.result);
+    ASSERT_GE (main, 0);
+    const MatchedSet& set = run.result.sets[static_cast<std::size_t> (main)];
+    EXPECT_GE (static_cast<int> (set.instances.size ()), cells - 4);
+    EXPECT_LE (static_cast<int> (set.instances.size ()), cells);
+    EXPECT_GE (set.instances.front ().features.size (), static_cast<std::size_t> (options.motif_features - 1));
+    EXPECT_LE (set.instances.front ().features.size (), static_cast<std::size_t> (options.motif_features));
+    expectSetMatchesTruth (scene, *graph, set, 2.0, 0.01, 1.0, 1.0);
+  }
+}
+
 TEST_F (FeatureGraphMatcherTest, DropoutAndOutliers)
 {
   // 6 rotated copies of a 15-feature motif, 20 % of the features dropped, 20 % outliers.

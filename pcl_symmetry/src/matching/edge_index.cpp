@@ -58,14 +58,27 @@ EdgeIndex::EdgeIndex (const FeatureGraph& graph, const std::vector<char>& has_de
   descriptor_unit_ = static_cast<float> (tolerances.descriptor * tolerances.epsilon);
   dimension_ = 5 + 2 * static_cast<std::size_t> (components);
 
+  // Each node's projected descriptor, once (the keys of its ~2k directed edges share it).
+  projected_.assign (graph.numNodes () * static_cast<std::size_t> (components), 0.0f);
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t k = 0; k < static_cast<std::ptrdiff_t> (described.size ()); ++k) {
+    const FeatureNode& node = graph.node (static_cast<std::size_t> (described[static_cast<std::size_t> (k)]));
+    const Eigen::VectorXf q =
+        projection_ * (Eigen::Map<const Eigen::VectorXf> (node.descriptor.data (), length) - mean_) / descriptor_unit_;
+    std::copy (q.data (), q.data () + components,
+               projected_.data () + static_cast<std::size_t> (described[static_cast<std::size_t> (k)]) * static_cast<std::size_t> (components));
+  }
+
   for (const auto& [a, b] : graph.edges ())
     if (has_descriptor[static_cast<std::size_t> (a)] && has_descriptor[static_cast<std::size_t> (b)]) {
       entries_.emplace_back (a, b);
       entries_.emplace_back (b, a);
     }
   std::vector<float> keys (entries_.size () * dimension_);
-  for (std::size_t e = 0; e < entries_.size (); ++e)
-    key (entries_[e].first, entries_[e].second, false, keys.data () + e * dimension_);
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t e = 0; e < static_cast<std::ptrdiff_t> (entries_.size ()); ++e)
+    key (entries_[static_cast<std::size_t> (e)].first, entries_[static_cast<std::size_t> (e)].second, false,
+         keys.data () + static_cast<std::size_t> (e) * dimension_);
   tree_.reset (new VectorKdTree (std::move (keys), dimension_));
 }
 
@@ -93,17 +106,12 @@ EdgeIndex::key (int a, int b, bool mirrored, float* out) const
   out[2] = cb / (kAngleSlack * angle_unit_);
   out[3] = dihedral_cos / (kAngleSlack * angle_unit_);
   out[4] = dihedral_sin / (kAngleSlack * angle_unit_);
-  const Eigen::Index components = projection_.rows ();
-  if (components > 0) {
-    const Eigen::Index n = static_cast<Eigen::Index> (na.descriptor.size ());
-    const Eigen::VectorXf qa =
-        projection_ * (Eigen::Map<const Eigen::VectorXf> (na.descriptor.data (), n) - mean_) / descriptor_unit_;
-    const Eigen::VectorXf qb =
-        projection_ * (Eigen::Map<const Eigen::VectorXf> (nb.descriptor.data (), n) - mean_) / descriptor_unit_;
-    for (Eigen::Index c = 0; c < components; ++c) {
-      out[5 + c] = qa (c);
-      out[5 + components + c] = qb (c);
-    }
+  const std::size_t components = static_cast<std::size_t> (projection_.rows ());
+  const float* qa = projected_.data () + static_cast<std::size_t> (a) * components;
+  const float* qb = projected_.data () + static_cast<std::size_t> (b) * components;
+  for (std::size_t c = 0; c < components; ++c) {
+    out[5 + c] = qa[c];
+    out[5 + components + c] = qb[c];
   }
 }
 
@@ -123,19 +131,18 @@ void
 EdgeIndex::candidates (int a, int b, bool mirrored, std::vector<std::pair<int, int>>& found) const
 {
   found.clear ();
-  std::vector<float> query (dimension_);
-  thread_local std::vector<VectorKdTree::Match> matches;
+  std::vector<float> query (dimension_), half_width (dimension_, 1.0f);
+  thread_local std::vector<std::uint32_t> inside;
   // Every component is scaled so that a true match moves it by at most 1 (the length by the
   // edge's own scale relative to the median one).
   const float scale = 0.5f * (graph_.node (static_cast<std::size_t> (a)).scale +
                               graph_.node (static_cast<std::size_t> (b)).scale) / median_scale_;
-  const float radius = std::sqrt (scale * scale + static_cast<float> (dimension_ - 1));
   for (int pass = 0; pass < (mirrored ? 2 : 1); ++pass) {
     key (a, b, pass == 1, query.data ());
-    tree_->radiusSearch (query.data (), radius, matches);
-    for (const VectorKdTree::Match& match : matches)
-      if (inBox (match.first, query.data (), scale))
-        found.push_back (entries_[match.first]);
+    half_width[0] = scale;
+    tree_->boxSearch (query.data (), half_width.data (), inside);
+    for (const std::uint32_t e : inside)
+      found.push_back (entries_[e]);
   }
   if (mirrored) { // both passes may find an edge
     std::sort (found.begin (), found.end ());

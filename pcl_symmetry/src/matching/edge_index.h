@@ -53,6 +53,7 @@ private:
   std::size_t dimension_ = 0;
   Eigen::MatrixXf projection_;  // k x descriptor length, orthonormal rows (PCA)
   Eigen::VectorXf mean_;
+  std::vector<float> projected_; // per node: its descriptor projected and scaled (components)
   float length_unit_ = 1.0f, angle_unit_ = 1.0f, descriptor_unit_ = 1.0f, median_scale_ = 1.0f;
   std::vector<std::pair<int, int>> entries_;
   std::unique_ptr<VectorKdTree> tree_;

@@ -41,10 +41,14 @@ struct Growth
   std::vector<Eigen::Matrix4d> transforms;
 };
 
+/** A total order on matches (best first; of a proper and a mirrored fit of one target edge at
+  * the same distance, the proper one), so that no result depends on the candidates' order. */
 bool
 matchLess (const EdgeMatch& x, const EdgeMatch& y)
 {
-  return std::tie (x.distance, x.a2, x.b2) < std::tie (y.distance, y.a2, y.b2);
+  const bool x_mirrored = x.transform.topLeftCorner<3, 3> ().determinant () < 0.0;
+  const bool y_mirrored = y.transform.topLeftCorner<3, 3> ().determinant () < 0.0;
+  return std::tie (x.distance, x.a2, x.b2, x_mirrored) < std::tie (y.distance, y.a2, y.b2, y_mirrored);
 }
 
 std::size_t
@@ -312,25 +316,105 @@ confirmedInstances (const Growth& growth)
   return confirmed;
 }
 
-/** Feature expansion: of the free graph neighbours of every instance's nodes, the candidate
-  * site with counterparts in the most instances is added (ties: nearest to the seed, then the
+/** At most \a count instance indices of [0, instances), evenly spread, 0 first; all of them
+  * when there are no more than \a count. */
+std::vector<std::size_t>
+spreadInstances (std::size_t instances, std::size_t count)
+{
+  std::vector<std::size_t> picked;
+  const std::size_t taken = std::min (instances, count);
+  for (std::size_t k = 0; k < taken; ++k)
+    picked.push_back (k * instances / taken);
+  return picked;
+}
+
+/** Instances whose graph neighbourhoods propose the next site: a site that recurs in the
+  * feature support share of the instances is near almost surely one of this many. */
+constexpr std::size_t kFrontierSources = 16;
+/** Instances a proposed site is first tried against; the best few proposals are then tried
+  * against every instance. With no more instances than these the expansion is exact. */
+constexpr std::size_t kSupportProbes = 32;
+constexpr std::size_t kFullyCounted = 4;
+
+/** One proposed site and its counterparts. */
+struct Proposal
+{
+  Site site;
+  int owner = -1;
+  std::size_t support = 0;
+  double distance = 0.0;
+};
+
+/** Counterparts of \a proposal.site in the instances \a which (all when empty), written to
+  * chosen (the owner keeps its own node); \return how many instances have one. Counterparts
+  * are claimed while counting, so that no two sites take one node, and released after. */
+std::size_t
+countSupport (const Context& context, Occupancy& occupancy, const Growth& growth,
+              const Proposal& proposal, const std::vector<std::size_t>& which, std::vector<int>& chosen)
+{
+  const std::size_t instances = growth.maps.size ();
+  chosen.assign (instances, -1);
+  const int feature = proposal.site.representative;
+  occupancy.claim (feature); // so that no instance takes it as its counterpart
+  std::size_t support = 0;
+  const auto count = [&] (std::size_t j) {
+    chosen[j] = static_cast<int> (j) == proposal.owner
+                    ? feature
+                    : findSiteCounterpart (context, occupancy, true, proposal.site, growth.transforms[j]);
+    if (chosen[j] >= 0 && static_cast<int> (j) != proposal.owner)
+      occupancy.claim (chosen[j]);
+    support += chosen[j] >= 0;
+  };
+  if (which.empty ())
+    for (std::size_t j = 0; j < instances; ++j)
+      count (j);
+  else {
+    for (const std::size_t j : which)
+      count (j);
+    if (std::find (which.begin (), which.end (), static_cast<std::size_t> (proposal.owner)) == which.end ())
+      count (static_cast<std::size_t> (proposal.owner));
+  }
+  for (std::size_t j = 0; j < instances; ++j)
+    if (chosen[j] >= 0)
+      occupancy.release (chosen[j]);
+  occupancy.release (feature);
+  return support;
+}
+
+bool
+betterProposal (const Proposal& x, const Proposal& y)
+{
+  return x.support > y.support || (x.support == y.support && x.distance < y.distance) ||
+         (x.support == y.support && x.distance == y.distance && x.site.representative < y.site.representative);
+}
+
+/** Feature expansion: of the free graph neighbours of the instances' nodes, the candidate site
+  * with counterparts in the most instances is added (ties: nearest to the seed, then the
   * smaller node), the transforms refitted and the missing counterparts searched again; until
   * no candidate has counterparts in at least the feature support share of the confirmed
-  * instances (and in 2 at least). */
+  * instances (and in 2 at least).
+  *
+  * Trying every neighbour of every instance against every instance costs instances^2 per site
+  * (hundreds of thousands of node searches per step on a large lattice), so with many instances
+  * the candidates come from kFrontierSources instances, are ranked on kSupportProbes, and the
+  * kFullyCounted best are counted on all. */
 void
 expandFeatures (const Context& context, const Eigen::Vector3d& centre, Occupancy& occupancy,
                 Growth& growth)
 {
   const FeatureGraph& graph = *context.graph;
   const std::size_t instances = growth.maps.size ();
-  std::vector<int> chosen (instances), best_chosen (instances);
+  const std::vector<std::size_t> probes = spreadInstances (instances, kSupportProbes);
+  const bool exact = probes.size () == instances;
+  const std::vector<std::size_t> sources = exact ? probes : spreadInstances (instances, kFrontierSources);
+  std::vector<int> chosen, best_chosen;
   std::vector<std::pair<int, int>> frontier; // (node, instance it is seen from)
+  std::vector<Proposal> proposals;
+  std::vector<unsigned> covered (graph.numNodes (), 0u);
+  unsigned covered_epoch = 0;
   for (;;) {
-    std::vector<Eigen::Matrix4d> inverse (instances);
-    for (std::size_t j = 0; j < instances; ++j)
-      inverse[j] = growth.transforms[j].inverse ();
     frontier.clear ();
-    for (std::size_t j = 0; j < instances; ++j)
+    for (const std::size_t j : sources)
       for (const int node : growth.maps[j])
         if (node >= 0)
           for (const int neighbour : graph.neighbours (static_cast<std::size_t> (node)))
@@ -344,37 +428,52 @@ expandFeatures (const Context& context, const Eigen::Vector3d& centre, Occupancy
     const std::size_t needed = std::max<std::size_t> (
         2, static_cast<std::size_t> (std::ceil (context.growth.feature_support *
                                                 static_cast<double> (confirmedInstances (growth)) - 1e-9)));
-    std::size_t best_support = 0;
-    double best_distance = std::numeric_limits<double>::infinity ();
-    Site best_site;
+    // With many instances, a node that an earlier proposal found as its counterpart proposes
+    // the same site again (seen from another instance): it is not tried twice.
+    proposals.clear ();
+    ++covered_epoch;
     for (const auto& [feature, owner] : frontier) {
-      Site site;
-      site.representative = feature;
-      site.position = apply (inverse[static_cast<std::size_t> (owner)], position (context, feature));
-      site.normal = inverse[static_cast<std::size_t> (owner)].topLeftCorner<3, 3> () * normal (context, feature);
-      occupancy.claim (feature); // so that no instance takes it as its counterpart
-      std::size_t support = 0;
-      for (std::size_t j = 0; j < instances; ++j) {
-        chosen[j] = static_cast<int> (j) == owner ? feature
-                                                  : findSiteCounterpart (context, occupancy, true, site, growth.transforms[j]);
-        if (chosen[j] >= 0 && static_cast<int> (j) != owner)
-          occupancy.claim (chosen[j]);
-        support += chosen[j] >= 0;
-      }
-      for (std::size_t j = 0; j < instances; ++j)
-        if (chosen[j] >= 0)
-          occupancy.release (chosen[j]);
-      const double distance = (site.position - centre).norm ();
-      if (support > best_support || (support == best_support && distance < best_distance)) {
-        best_support = support;
-        best_distance = distance;
-        best_site = site;
-        best_chosen = chosen;
+      if (!exact && covered[static_cast<std::size_t> (feature)] == covered_epoch)
+        continue;
+      const Eigen::Matrix4d inverse = growth.transforms[static_cast<std::size_t> (owner)].inverse ();
+      Proposal proposal;
+      proposal.owner = owner;
+      proposal.site.representative = feature;
+      proposal.site.position = apply (inverse, position (context, feature));
+      proposal.site.normal = inverse.topLeftCorner<3, 3> () * normal (context, feature);
+      proposal.distance = (proposal.site.position - centre).norm ();
+      proposal.support = countSupport (context, occupancy, growth, proposal, exact ? std::vector<std::size_t> () : probes, chosen);
+      for (const int node : chosen)
+        if (node >= 0)
+          covered[static_cast<std::size_t> (node)] = covered_epoch;
+      proposals.push_back (proposal);
+    }
+    if (proposals.empty ())
+      return;
+    // The best by probed support; without probing its counterparts are those of the count.
+    std::size_t best_support = 0;
+    Proposal best;
+    if (exact) {
+      best = *std::min_element (proposals.begin (), proposals.end (), betterProposal);
+      best_support = countSupport (context, occupancy, growth, best, {}, best_chosen);
+    }
+    else {
+      const std::size_t kept = std::min (kFullyCounted, proposals.size ());
+      std::partial_sort (proposals.begin (), proposals.begin () + static_cast<std::ptrdiff_t> (kept),
+                         proposals.end (), betterProposal);
+      for (std::size_t k = 0; k < kept; ++k) {
+        Proposal counted = proposals[k];
+        counted.support = countSupport (context, occupancy, growth, counted, {}, chosen);
+        if (k == 0 || betterProposal (counted, best)) {
+          best = counted;
+          best_support = counted.support;
+          best_chosen = chosen;
+        }
       }
     }
     if (best_support < needed)
       return;
-    growth.sites.push_back (best_site);
+    growth.sites.push_back (best.site);
     for (std::size_t j = 0; j < instances; ++j) {
       growth.maps[j].push_back (best_chosen[j]);
       if (best_chosen[j] >= 0)

@@ -3,6 +3,7 @@
 #include <nanoflann.hpp>
 
 #include <algorithm>
+#include <cmath>
 
 namespace pcl_symmetry {
 namespace matching_detail {
@@ -34,6 +35,34 @@ struct FlatAdaptor
 
 using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, FlatAdaptor>,
                                                  FlatAdaptor, -1, std::uint32_t>;
+
+using Node = Tree::Node;
+
+/** The rows under \a node inside the box. nanoflann's inner nodes keep, for their split
+  * dimension, the largest value on the first side (divlow) and the smallest on the second
+  * (divhigh), so a side is skipped when the box ends before it. */
+void
+collectInBox (const Tree& tree, const FlatAdaptor& data, const Node* node, const float* centre,
+              const float* half_width, std::vector<std::uint32_t>& found)
+{
+  if (!node->child1 && !node->child2) {
+    for (auto i = node->node_type.lr.left; i < node->node_type.lr.right; ++i) {
+      const std::uint32_t index = tree.vAcc[i];
+      const float* row = data.data->data () + static_cast<std::size_t> (index) * data.dimension;
+      bool inside = true;
+      for (std::size_t c = 0; c < data.dimension && inside; ++c)
+        inside = std::abs (row[c] - centre[c]) <= half_width[c];
+      if (inside)
+        found.push_back (index);
+    }
+    return;
+  }
+  const auto split = node->node_type.sub.divfeat;
+  if (centre[split] - half_width[split] <= node->node_type.sub.divlow)
+    collectInBox (tree, data, node->child1, centre, half_width, found);
+  if (centre[split] + half_width[split] >= node->node_type.sub.divhigh)
+    collectInBox (tree, data, node->child2, centre, half_width, found);
+}
 
 } // namespace
 
@@ -94,6 +123,20 @@ VectorKdTree::radiusSearch (const float* query, float radius, std::vector<Match>
     return;
   nanoflann::RadiusResultSet<float, std::uint32_t> result (radius * radius, found);
   impl_->tree->findNeighbors (result, query, nanoflann::SearchParams (32, 0.0f, false));
+}
+
+} // namespace matching_detail
+} // namespace pcl_symmetry
+
+namespace pcl_symmetry {
+namespace matching_detail {
+
+void
+VectorKdTree::boxSearch (const float* centre, const float* half_width, std::vector<std::uint32_t>& found) const
+{
+  found.clear ();
+  if (impl_->tree && impl_->tree->root_node)
+    collectInBox (*impl_->tree, impl_->adaptor, impl_->tree->root_node, centre, half_width, found);
 }
 
 } // namespace matching_detail

@@ -1,6 +1,6 @@
 #pragma once
 
-/** \file vector_kdtree.h  (private) Exact L2 k-nearest-neighbour and radius search over a flat
+/** \file vector_kdtree.h  (private) Exact L2 k-nearest-neighbour, radius and box search over a flat
   * array of equal-length float vectors, any dimension (nanoflann inside): the descriptors of
   * the feature graph's nodes, and the invariant keys of its edges. */
 
@@ -38,6 +38,12 @@ public:
   /** All rows within \a radius of \a query, in the tree's traversal order (deterministic). */
   void
   radiusSearch (const float* query, float radius, std::vector<Match>& found) const;
+
+  /** All rows r with |r[c] - centre[c]| <= half_width[c] in every component c (each
+    * dimension floats), in the tree's order (deterministic): an orthogonal range query, which
+    * visits far fewer cells in many dimensions than the ball that holds the box. */
+  void
+  boxSearch (const float* centre, const float* half_width, std::vector<std::uint32_t>& found) const;
 
 private:
   struct Impl;
