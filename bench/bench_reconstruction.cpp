@@ -44,6 +44,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <memory>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -337,28 +338,52 @@ generatedScene (std::size_t num_points, bool variants)
   const double s0 = denoised.input_spacing;
   const float reach2 = static_cast<float> (4.0 * s0 * s0);
   std::size_t hidden = 0, recovered = 0;
+  // Of the hidden samples not recovered: how many the input of too few instances sees (fewer
+  // than the co-occurrence threshold within 2 s0 at the same urshape location).
+  const double min_support = pcl_symmetry::SymmetricReconstruction<pcl::PointXYZ> ().getMinSupport ();
+  std::size_t missed_unseen = 0;
   std::vector<pcl_symmetry::PointKdTree::Match> found;
-  for (std::size_t s = 0; s < symmetry.instance_sets.size (); ++s)
-    for (std::size_t j = 0; j < symmetry.instance_sets[s].instances.size (); ++j) {
+  for (std::size_t s = 0; s < symmetry.instance_sets.size (); ++s) {
+    const auto& instances = symmetry.instance_sets[s].instances;
+    std::vector<std::unique_ptr<pcl_symmetry::PointKdTree>> input_trees;
+    for (const auto& instance : instances)
+      input_trees.emplace_back (new pcl_symmetry::PointKdTree (instancePoints (*cloud, instance.point_indices)));
+    const std::size_t needed = std::max (std::min<std::size_t> (2, instances.size ()),
+                                         static_cast<std::size_t> (std::ceil (min_support * static_cast<double> (instances.size ()) - 1e-9)));
+    for (std::size_t j = 0; j < instances.size (); ++j) {
       const auto& clean_instance = clean.truth.instance_sets[s].instances[j];
-      const pcl_symmetry::PointKdTree input_tree (
-          instancePoints (*cloud, symmetry.instance_sets[s].instances[j].point_indices));
+      const pcl_symmetry::PointKdTree& input_tree = *input_trees[j];
       const pcl_symmetry::PointKdTree output_tree (
           instancePoints (*filled.cloud, filled.symmetry.instance_sets[s].instances[j].point_indices));
+      const Eigen::Matrix4d to_urshape = instances[j].transform.inverse ();
       for (int i : clean_instance.point_indices) {
         const Eigen::Vector3f p = (*clean.cloud)[static_cast<std::size_t> (i)].getVector3fMap ();
         if (input_tree.nearestKSearch (p, 1, found) == 1 && found[0].second <= reach2)
           continue;
         ++hidden;
-        if (output_tree.nearestKSearch (p, 1, found) == 1 && found[0].second <= reach2)
+        if (output_tree.nearestKSearch (p, 1, found) == 1 && found[0].second <= reach2) {
           ++recovered;
+          continue;
+        }
+        const Eigen::Vector4d u = to_urshape * Eigen::Vector4d (p.x (), p.y (), p.z (), 1.0);
+        std::size_t seen = 0;
+        for (std::size_t k = 0; k < instances.size (); ++k) {
+          const Eigen::Vector4d q = instances[k].transform * u;
+          seen += input_trees[k]->nearestKSearch (q.head<3> ().cast<float> (), 1, found) == 1 &&
+                  found[0].second <= reach2;
+        }
+        missed_unseen += seen < needed;
       }
     }
+  }
   Stats fresh = surfaceDistances (*filled.cloud, filled.symmetry, truth, &filled.is_new, 1);
   const double coverage = hidden ? static_cast<double> (recovered) / static_cast<double> (hidden) : 1.0;
   std::printf ("| fill: hidden true instance surface covered again (within 2 s0) | %zu of %zu "
                "true samples, %.1f %% | >= 90 %% | %s | %.0f ms |\n",
                recovered, hidden, 100.0 * coverage, coverage >= 0.9 ? "PASS" : "MISS", ms);
+  std::printf ("| fill: hidden samples not covered, seen by fewer instances than the co-occurrence "
+               "threshold max (2, ceil (%.2f M)) | %zu of %zu | | | |\n", min_support, missed_unseen,
+               hidden - recovered);
   std::printf ("| fill: new points' distance to the true surface | %zu new points: RMS %.5f, "
                "p99 %.5f, p99.9 %.5f, max %.5f m; %.2f %% within 3 x noise | max <= %.4f m | %s | |\n",
                fresh.values.size (), fresh.rms (), fresh.quantile (0.99), fresh.quantile (0.999),

@@ -83,8 +83,9 @@ struct ReconstructionResult
   *  1. the points of all instances are mapped into the urshape frame with the inverse
   *     transforms (mirrored instances, det = -1, included);
   *  2. co-occurrence test (countCoOccurrence ()): a point is kept when at least
-  *     ceil (min_support x M) of the set's M instances (its own included) have a point within
-  *     the support radius of it; the others are outliers;
+  *     ceil (min_support x M) of the set's M instances (its own included), and at least 2,
+  *     have a point within the support radius of it; the others are outliers (min support 0
+  *     keeps every point);
   *  3. the kept points are projected onto their common surface with a robust quadratic MLS
   *     (projectOntoSurface (): a height field of degree 2 over a plane fitted with residual
   *     reweighting so that edges stay sharp), radius = the search radius;
@@ -99,7 +100,7 @@ struct ReconstructionResult
   *
   * Defaults, relative to the data: input spacing s0 = the median nearest-neighbour distance of
   * the instance points; target spacing = s0 (superres: the median spacing of the best-sampled
-  * instance); support radius = 2 s0; search radius = 2 s0; min support 0.3; polynomial
+  * instance); support radius = 2 s0; search radius = 2 s0; min support 0.2; polynomial
   * order 2; hole radius of instance j = 1.5 max (spacing, s_j), s_j its own median spacing;
   * outliers dropped.
   *
@@ -133,7 +134,7 @@ public:
   using PointCloudConstPtr = typename PointCloud::ConstPtr;
 
   /** Defaults: mode denoise, every length automatic (see the class documentation), min
-    * support 0.3, polynomial order 2, outliers dropped. */
+    * support 0.2, polynomial order 2, outliers dropped. */
   SymmetricReconstruction () = default;
 
   /** The scan, in the local frame of the SymmetrySet. */
@@ -226,7 +227,9 @@ public:
     return hole_radius_;
   }
 
-  /** \brief Fraction of a set's instances that must confirm a point (default 0.3).
+  /** \brief Fraction of a set's instances that must confirm a point (default 0.2; with 0.3
+    * hole filling on the generated facade at 1M points covers 87 % of the hidden surface
+    * instead of 94 %: the missed part is surface few instances see; bench/README.md).
     * \throws ParameterError unless 0 <= \a fraction <= 1. */
   void
   setMinSupport (double fraction);
@@ -273,7 +276,7 @@ private:
   double support_radius_ = 0.0;
   double search_radius_ = 0.0;
   double hole_radius_ = 0.0;
-  double min_support_ = 0.3;
+  double min_support_ = 0.2;
   int polynomial_order_ = 2;
   bool keep_outliers_ = false;
 

@@ -246,8 +246,11 @@ SymmetricReconstruction<PointT>::reconstruct () const
       // 2. Co-occurrence.
       const std::vector<int> counts =
           countCoOccurrence (urshape, instance_of, num_instances, result.support_radius);
-      const int needed = std::max (
-          1, static_cast<int> (std::ceil (min_support_ * num_instances - 1e-9)));
+      // Co-occurring means seen by another instance as well (unless min support is 0).
+      const int needed = min_support_ > 0.0
+                             ? std::max (std::min (2, num_instances),
+                                         static_cast<int> (std::ceil (min_support_ * num_instances - 1e-9)))
+                             : 1;
       std::vector<Eigen::Vector3f> kept;
       std::vector<int> kept_of;  // index into urshape
       for (std::size_t i = 0; i < urshape.size (); ++i)
