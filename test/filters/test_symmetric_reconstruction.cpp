@@ -207,13 +207,15 @@ template <typename PointT = pcl::PointNormal>
 ReconstructionResult<PointT>
 reconstruct (const Synthetic& scene, ReconstructionMode mode, double min_support = 0.3)
 {
+  // (min_support < 0: the library's default)
   typename pcl::PointCloud<PointT>::Ptr cloud (new pcl::PointCloud<PointT>);
   pcl::copyPointCloud (*scene.cloud, *cloud);
   SymmetricReconstruction<PointT> reconstruction;
   reconstruction.setInputCloud (cloud);
   reconstruction.setSymmetrySet (scene.symmetry);
   reconstruction.setMode (mode);
-  reconstruction.setMinSupport (min_support);
+  if (min_support >= 0.0)
+    reconstruction.setMinSupport (min_support);
   return reconstruction.reconstruct ();
 }
 
@@ -403,6 +405,15 @@ TEST (SymmetricReconstruction, CoOccurrenceDropsAPointSeenInOneInstanceOnly)
   ASSERT_TRUE (result.success);
   EXPECT_EQ (result.num_outliers, 1u);
   EXPECT_EQ (std::count (result.source_indices.begin (), result.source_indices.end (), stray_index), 0);
+  // With the default (0.2: 4 of the 16 instances) and with a share so small that it asks for
+  // the point's own instance only (0.05 x 16 < 1), the point must still be seen by another.
+  for (const double share : {-1.0, 0.05}) {
+    SCOPED_TRACE ("min support " + std::to_string (share));
+    const auto small = reconstruct (scene, ReconstructionMode::denoise, share);
+    ASSERT_TRUE (small.success);
+    EXPECT_EQ (small.num_outliers, 1u);
+    EXPECT_EQ (std::count (small.source_indices.begin (), small.source_indices.end (), stray_index), 0);
+  }
   // Without the test (support 0) it stays.
   const auto kept = reconstruct (scene, ReconstructionMode::denoise, 0.0);
   ASSERT_TRUE (kept.success);
