@@ -9,10 +9,11 @@
   * jittered as a rescan would be (positions 1 mm, normals 0.5 degrees, descriptor entries
   * x (1 + 0.05 N(0, 1))) so that no two copies are bit-identical; the truth of every keypoint is
   * known: its tile and the generator's instance of the input point it sits on. Then, timed: FeatureGraph::buildFromKeypoints (k = 20)
-  * and FeatureGraphMatcher::match. Quality: every found instance is labelled with the majority
-  * truth (tile, generator instance) of its features; an instance pair of the same truth set has a
-  * true transform, and the found transform is compared with it (rotation error in degrees,
-  * translation error at the instance's features relative to the instance's extent).
+  * and FeatureGraphMatcher::match. Quality: each pair (first instance of a set, another
+  * instance) is labelled by its correspondences: the pair of truths (tile, generator instance)
+  * that most of their corresponding features have; a pair of the same truth set has a true
+  * transform, and the found transform is compared with it (rotation error in degrees,
+  * translation error at the first instance's features relative to their extent).
   *
   *   bench_matching [--kinds facade,relief] [--keypoints 10000,100000] [--variants 4]
   *                  [--threads 2] [--seed 1]
@@ -199,17 +200,27 @@ evaluate (const std::vector<SceneFeatures>& scenes, const Tiled& tiled,
         truth_set[v][instance.id] = set.name;
       }
   const auto variant = [&] (int t) { return static_cast<std::size_t> (tiled.variant[static_cast<std::size_t> (t)]); };
-  const auto label = [&] (const std::vector<int>& features) {
-    std::map<std::pair<int, int>, int> votes;
-    for (const int node : features)
-      if (node >= 0) {
-        const int k = graph.node (static_cast<std::size_t> (node)).source_index;
-        const int t = tiled.tile[static_cast<std::size_t> (k)];
-        const int truth = scenes[variant (t)].truth_instance[static_cast<std::size_t> (tiled.original[static_cast<std::size_t> (k)])];
-        if (truth > 0)
-          ++votes[{tiled.tile[static_cast<std::size_t> (k)], truth}];
+  // The truth label (tile, generator instance) of a node; first < 0 when it has none.
+  const auto label_of = [&] (int node) {
+    const int k = graph.node (static_cast<std::size_t> (node)).source_index;
+    const int t = tiled.tile[static_cast<std::size_t> (k)];
+    const int truth = scenes[variant (t)].truth_instance[static_cast<std::size_t> (tiled.original[static_cast<std::size_t> (k)])];
+    return truth > 0 ? std::make_pair (t, truth) : std::make_pair (-1, 0);
+  };
+  // A pair of instances is labelled by its correspondences: the (reference label, other label)
+  // pair most urshape sites have. (Labelling each instance by its own majority goes wrong
+  // when an instance spans several generator instances, e.g. a whole tile: the two majorities
+  // may be different glyphs of the tile.)
+  const auto pair_label = [&] (const std::vector<int>& reference, const std::vector<int>& other) {
+    std::map<std::pair<std::pair<int, int>, std::pair<int, int>>, int> votes;
+    for (std::size_t s = 0; s < reference.size () && s < other.size (); ++s)
+      if (reference[s] >= 0 && other[s] >= 0) {
+        const auto r = label_of (reference[s]);
+        const auto o = label_of (other[s]);
+        if (r.first >= 0 && o.first >= 0)
+          ++votes[{r, o}];
       }
-    std::pair<int, int> best (-1, 0);
+    std::pair<std::pair<int, int>, std::pair<int, int>> best ({-1, 0}, {-1, 0});
     int count = 0;
     for (const auto& [key, n] : votes)
       if (n > count) {
@@ -219,10 +230,9 @@ evaluate (const std::vector<SceneFeatures>& scenes, const Tiled& tiled,
     return best;
   };
   for (const auto& set : result.sets) {
-    const auto reference = label (set.instances.front ().features);
     for (std::size_t j = 1; j < set.instances.size (); ++j) {
       ++quality.pairs;
-      const auto other = label (set.instances[j].features);
+      const auto [reference, other] = pair_label (set.instances.front ().features, set.instances[j].features);
       if (reference.first < 0 || other.first < 0 ||
           truth_set[variant (reference.first)][reference.second] != truth_set[variant (other.first)][other.second])
         continue;
@@ -241,6 +251,8 @@ evaluate (const std::vector<SceneFeatures>& scenes, const Tiled& tiled,
       Eigen::Vector3d first = Eigen::Vector3d::Zero ();
       int n = 0;
       for (const int node : set.instances.front ().features) {
+        if (node < 0) // a site the first instance lacks
+          continue;
         const Eigen::Vector4d p (graph.node (static_cast<std::size_t> (node)).position.x (),
                                  graph.node (static_cast<std::size_t> (node)).position.y (),
                                  graph.node (static_cast<std::size_t> (node)).position.z (), 1.0);
