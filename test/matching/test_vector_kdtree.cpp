@@ -1,5 +1,5 @@
-// The matcher's private kd-tree over float vectors (src/matching/vector_kdtree.h): its box,
-// radius and k-nearest queries against brute force, in the dimension of the edge index (11).
+// The matcher's private kd-tree over float vectors (src/matching/vector_kdtree.h): its box
+// and k-nearest queries against brute force, in the dimension of the edge index (11).
 #include "vector_kdtree.h"
 
 #include <gtest/gtest.h>
@@ -80,7 +80,7 @@ TEST (VectorKdTree, BoxSearchFindsExactlyTheRowsInTheBox)
   EXPECT_EQ (found, (std::vector<std::uint32_t>{0, 1}));
 }
 
-TEST (VectorKdTree, RadiusAndNearestSearchAgreeWithBruteForce)
+TEST (VectorKdTree, NearestSearchAgreesWithBruteForce)
 {
   const std::vector<float> data = randomRows (5000, 3);
   const VectorKdTree tree (data, kDimension);
@@ -96,18 +96,6 @@ TEST (VectorKdTree, RadiusAndNearestSearchAgreeWithBruteForce)
     ASSERT_EQ (found.size (), 10u);
     for (std::size_t k = 0; k < 10; ++k)
       EXPECT_NEAR (found[k].second, all[k].first, 1e-4f * (1.0f + all[k].first)) << "query " << q << ", rank " << k;
-
-    const float radius = 4.0f;
-    tree.radiusSearch (query, radius, found);
-    std::vector<std::uint32_t> got, expected;
-    for (const auto& match : found)
-      got.push_back (match.first);
-    for (const auto& [d, r] : all)
-      if (d <= radius * radius * (1.0f - 1e-5f))
-        expected.push_back (r);
-    std::sort (got.begin (), got.end ());
-    std::sort (expected.begin (), expected.end ());
-    EXPECT_TRUE (std::includes (got.begin (), got.end (), expected.begin (), expected.end ())) << "query " << q;
   }
 }
 
@@ -121,7 +109,5 @@ TEST (VectorKdTree, EmptyTreeFindsNothing)
   EXPECT_TRUE (box.empty ());
   std::vector<VectorKdTree::Match> found;
   tree.nearestKSearch (query.data (), 3, found);
-  EXPECT_TRUE (found.empty ());
-  tree.radiusSearch (query.data (), 1.0f, found);
   EXPECT_TRUE (found.empty ());
 }

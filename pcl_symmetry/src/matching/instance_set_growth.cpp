@@ -410,7 +410,7 @@ expandFeatures (const Context& context, const Eigen::Vector3d& centre, Occupancy
   std::vector<int> chosen, best_chosen;
   std::vector<std::pair<int, int>> frontier; // (node, instance it is seen from)
   std::vector<Proposal> proposals;
-  std::vector<unsigned> covered (graph.numNodes (), 0u);
+  std::vector<unsigned> covered (exact ? 0 : graph.numNodes (), 0u);
   unsigned covered_epoch = 0;
   for (;;) {
     frontier.clear ();
@@ -443,14 +443,16 @@ expandFeatures (const Context& context, const Eigen::Vector3d& centre, Occupancy
       proposal.site.normal = inverse.topLeftCorner<3, 3> () * normal (context, feature);
       proposal.distance = (proposal.site.position - centre).norm ();
       proposal.support = countSupport (context, occupancy, growth, proposal, exact ? std::vector<std::size_t> () : probes, chosen);
-      for (const int node : chosen)
-        if (node >= 0)
-          covered[static_cast<std::size_t> (node)] = covered_epoch;
+      if (!exact)
+        for (const int node : chosen)
+          if (node >= 0)
+            covered[static_cast<std::size_t> (node)] = covered_epoch;
       proposals.push_back (proposal);
     }
     if (proposals.empty ())
       return;
-    // The best by probed support; without probing its counterparts are those of the count.
+    // Exact: the best proposal, counted again for its counterparts. Sampled: the
+    // kFullyCounted best by probed support, each counted on every instance.
     std::size_t best_support = 0;
     Proposal best;
     if (exact) {

@@ -116,22 +116,6 @@ VectorKdTree::nearestKSearch (const float* query, std::size_t k, std::vector<Mat
 }
 
 void
-VectorKdTree::radiusSearch (const float* query, float radius, std::vector<Match>& found) const
-{
-  found.clear ();
-  if (!impl_->tree)
-    return;
-  nanoflann::RadiusResultSet<float, std::uint32_t> result (radius * radius, found);
-  impl_->tree->findNeighbors (result, query, nanoflann::SearchParams (32, 0.0f, false));
-}
-
-} // namespace matching_detail
-} // namespace pcl_symmetry
-
-namespace pcl_symmetry {
-namespace matching_detail {
-
-void
 VectorKdTree::boxSearch (const float* centre, const float* half_width, std::vector<std::uint32_t>& found) const
 {
   found.clear ();

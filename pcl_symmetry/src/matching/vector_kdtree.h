@@ -1,6 +1,6 @@
 #pragma once
 
-/** \file vector_kdtree.h  (private) Exact L2 k-nearest-neighbour, radius and box search over a flat
+/** \file vector_kdtree.h  (private) Exact L2 k-nearest-neighbour and box search over a flat
   * array of equal-length float vectors, any dimension (nanoflann inside): the descriptors of
   * the feature graph's nodes, and the invariant keys of its edges. */
 
@@ -34,10 +34,6 @@ public:
   /** The k nearest rows of \a query (dimension floats), nearest first, ties by index. */
   void
   nearestKSearch (const float* query, std::size_t k, std::vector<Match>& found) const;
-
-  /** All rows within \a radius of \a query, in the tree's traversal order (deterministic). */
-  void
-  radiusSearch (const float* query, float radius, std::vector<Match>& found) const;
 
   /** All rows r with |r[c] - centre[c]| <= half_width[c] in every component c (each
     * dimension floats), in the tree's order (deterministic): an orthogonal range query, which
