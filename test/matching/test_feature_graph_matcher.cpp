@@ -356,6 +356,47 @@ rotatedCopies (std::uint32_t seed, int count = 4, double spacing = 2.5)
   return truth;
 }
 
+/** Cells of a columns x rows lattice, like windows on a facade: a flat motif of 8 features on
+  * a curved patch, its normals from the surface. Checks, for each scene seed, that the largest
+  * set has one instance per cell (at most \a missing cells left out; not pairs or halves of
+  * cells), the whole motif and the true motions, and that the sets use each cell once. */
+void
+expectOneInstancePerCell (int columns, int rows, const std::vector<std::uint32_t>& seeds, int missing)
+{
+  const int cells = columns * rows;
+  std::vector<Eigen::Matrix4d> truth;
+  for (int r = 0; r < rows; ++r)
+    for (int c = 0; c < columns; ++c)
+      truth.push_back (translation (1.6 * c, 1.4 * r, 0.0));
+  for (const std::uint32_t seed : seeds) {
+    SCOPED_TRACE ("scene seed " + std::to_string (seed));
+    ConstellationOptions options;
+    options.seed = seed;
+    options.motif_features = 8;
+    options.surface_normals = true;
+    const ConstellationScene scene = buildConstellationScene (truth, options);
+    const auto graph = makeGraph (scene, 20);
+    FeatureGraphMatcher matcher;
+    const MatchRun run = runMatcher (matcher, graph);
+    SCOPED_TRACE (describe (scene, *graph, run.result));
+    ASSERT_TRUE (run.ok);
+    expectWellFormed (run.result, *graph, matcher);
+    const int main = largestSet (run.result);
+    ASSERT_GE (main, 0);
+    const MatchedSet& set = run.result.sets[static_cast<std::size_t> (main)];
+    EXPECT_GE (static_cast<int> (set.instances.size ()), cells - missing);
+    EXPECT_LE (static_cast<int> (set.instances.size ()), cells);
+    // Each instance is one cell: at most the motif's features, all from that cell.
+    EXPECT_LE (set.instances.front ().features.size (), static_cast<std::size_t> (options.motif_features));
+    EXPECT_GE (set.instances.front ().features.size (), static_cast<std::size_t> (options.motif_features - 1));
+    expectSetMatchesTruth (scene, *graph, set, 2.0, 0.01, 1.0, 1.0);
+    std::size_t total = 0;
+    for (const MatchedSet& other : run.result.sets)
+      total += other.instances.size ();
+    EXPECT_LE (total, static_cast<std::size_t> (cells));
+  }
+}
+
 class FeatureGraphMatcherTest : public ::testing::Test
 {
 protected:
@@ -564,77 +605,16 @@ TEST_F (FeatureGraphMatcherTest, ProperAndMirroredCopies)
 
 TEST_F (FeatureGraphMatcherTest, LatticeOfCellsGivesOneInstancePerCell)
 {
-  // A 5 x 4 lattice of cells, like windows on a facade: a flat motif on a curved patch, its
-  // normals from the surface; each cell is one instance (not pairs or halves of cells).
-  const int columns = 5, rows = 4, cells = columns * rows;
-  std::vector<Eigen::Matrix4d> truth;
-  for (int r = 0; r < rows; ++r)
-    for (int c = 0; c < columns; ++c)
-      truth.push_back (translation (1.6 * c, 1.4 * r, 0.0));
-  // Seeds 10-17, plus 100 and 104, which a sweep over 100-109 found to give urshapes made of
-  // half of two neighbouring cells.
-  for (const std::uint32_t seed : {10u, 11u, 12u, 13u, 14u, 15u, 16u, 17u, 100u, 104u}) {
-    SCOPED_TRACE ("scene seed " + std::to_string (seed));
-    ConstellationOptions options;
-    options.seed = seed;
-    options.motif_features = 8;
-    options.surface_normals = true;
-    const ConstellationScene scene = buildConstellationScene (truth, options);
-    const auto graph = makeGraph (scene, 20);
-    FeatureGraphMatcher matcher;
-    const MatchRun run = runMatcher (matcher, graph);
-    SCOPED_TRACE (describe (scene, *graph, run.result));
-    ASSERT_TRUE (run.ok);
-    expectWellFormed (run.result, *graph, matcher);
-    const int main = largestSet (run.result);
-    ASSERT_GE (main, 0);
-    const MatchedSet& set = run.result.sets[static_cast<std::size_t> (main)];
-    EXPECT_GE (static_cast<int> (set.instances.size ()), cells - 2);
-    EXPECT_LE (static_cast<int> (set.instances.size ()), cells);
-    // Each instance is one cell: at most the motif's features, all from that cell.
-    EXPECT_LE (set.instances.front ().features.size (), static_cast<std::size_t> (options.motif_features));
-    EXPECT_GE (set.instances.front ().features.size (), static_cast<std::size_t> (options.motif_features - 1));
-    expectSetMatchesTruth (scene, *graph, set, 2.0, 0.01, 1.0, 1.0);
-    // All sets together use each cell at most once.
-    std::size_t total = 0;
-    for (const MatchedSet& s : run.result.sets)
-      total += s.instances.size ();
-    EXPECT_LE (total, static_cast<std::size_t> (cells));
-  }
+  // 5 x 4 cells. Seeds 10-17, plus 100 and 104, which a sweep over 100-109 found to give
+  // urshapes made of half of two neighbouring cells.
+  expectOneInstancePerCell (5, 4, {10u, 11u, 12u, 13u, 14u, 15u, 16u, 17u, 100u, 104u}, 2);
 }
 
 TEST_F (FeatureGraphMatcherTest, LargeLatticeFindsEveryCell)
 {
   // 12 x 8 cells: more instances than feature expansion tries every proposal against, so the
-  // sites come from a spread of instances and are ranked on a sample of them. Every cell must
-  // still be one instance with its true motion and the whole motif.
-  const int columns = 12, rows = 8, cells = columns * rows;
-  std::vector<Eigen::Matrix4d> truth;
-  for (int r = 0; r < rows; ++r)
-    for (int c = 0; c < columns; ++c)
-      truth.push_back (translation (1.6 * c, 1.4 * r, 0.0));
-  for (const std::uint32_t seed : {10u, 11u, 12u}) {
-    SCOPED_TRACE ("scene seed " + std::to_string (seed));
-    ConstellationOptions options;
-    options.seed = seed;
-    options.motif_features = 8;
-    options.surface_normals = true;
-    const ConstellationScene scene = buildConstellationScene (truth, options);
-    const auto graph = makeGraph (scene, 20);
-    FeatureGraphMatcher matcher;
-    const MatchRun run = runMatcher (matcher, graph);
-    SCOPED_TRACE (describe (scene, *graph, run.result));
-    ASSERT_TRUE (run.ok);
-    expectWellFormed (run.result, *graph, matcher);
-    const int main = largestSet (run.result);
-    ASSERT_GE (main, 0);
-    const MatchedSet& set = run.result.sets[static_cast<std::size_t> (main)];
-    EXPECT_GE (static_cast<int> (set.instances.size ()), cells - 4);
-    EXPECT_LE (static_cast<int> (set.instances.size ()), cells);
-    EXPECT_GE (set.instances.front ().features.size (), static_cast<std::size_t> (options.motif_features - 1));
-    EXPECT_LE (set.instances.front ().features.size (), static_cast<std::size_t> (options.motif_features));
-    expectSetMatchesTruth (scene, *graph, set, 2.0, 0.01, 1.0, 1.0);
-  }
+  // sites come from a spread of instances and are ranked on a sample of them.
+  expectOneInstancePerCell (12, 8, {10u, 11u, 12u}, 4);
 }
 
 TEST_F (FeatureGraphMatcherTest, DropoutAndOutliers)
