@@ -40,7 +40,9 @@ using Node = Tree::Node;
 
 /** The rows under \a node inside the box. nanoflann's inner nodes keep, for their split
   * dimension, the largest value on the first side (divlow) and the smallest on the second
-  * (divhigh), so a side is skipped when the box ends before it. */
+  * (divhigh), so a side is skipped when the box ends before it. The skip tests the same
+  * rounded difference as the row test, and rounding is monotonic: no row the row test would
+  * accept is skipped. */
 void
 collectInBox (const Tree& tree, const FlatAdaptor& data, const Node* node, const float* centre,
               const float* half_width, std::vector<std::uint32_t>& found)
@@ -58,9 +60,9 @@ collectInBox (const Tree& tree, const FlatAdaptor& data, const Node* node, const
     return;
   }
   const auto split = node->node_type.sub.divfeat;
-  if (centre[split] - half_width[split] <= node->node_type.sub.divlow)
+  if (centre[split] - node->node_type.sub.divlow <= half_width[split])
     collectInBox (tree, data, node->child1, centre, half_width, found);
-  if (centre[split] + half_width[split] >= node->node_type.sub.divhigh)
+  if (node->node_type.sub.divhigh - centre[split] <= half_width[split])
     collectInBox (tree, data, node->child2, centre, half_width, found);
 }
 
