@@ -287,6 +287,18 @@ TEST (ReadPcd, Errors)
   lying_binary.replace (lying_binary.find ("DATA ascii"), 10, "DATA binary");
   path = writeIn (dir, "f.pcd", lying_binary + std::string (24, '\0'));
   EXPECT_INPUT_ERROR (readScan (path), path, "PCD header says 1000000000 points of 12 bytes");
+  // PCL reads header entries on after DATA: binary data that begins like one (here after an
+  // empty line and a comment, which PCL skips) would be taken for it (found by fuzz/fuzz_pcd,
+  // a use after free inside PCL's reader). Data that only contains the word is fine.
+  std::string binary_header = header;
+  binary_header.replace (binary_header.find ("DATA ascii"), 10, "DATA binary");
+  std::string data = "COLUMNSP" + std::string (16, '\0');
+  path = writeIn (dir, "data_like_fields.pcd", binary_header + data);
+  EXPECT_INPUT_ERROR (readScan (path), path, "PCD data begins with \"FIELDS\"");
+  path = writeIn (dir, "data_like_width.pcd", binary_header + "\n# x\nWIDTH 5" + std::string (14, '\0'));
+  EXPECT_INPUT_ERROR (readScan (path), path, "PCD data begins with \"WIDTH\"");
+  path = writeIn (dir, "data_with_word.pcd", binary_header + std::string (4, '\0') + "WIDTH 55" + std::string (12, '\0'));
+  EXPECT_EQ (readScan (path).cloud->size (), 2u);
 
   // A truncated binary file written by PCL
   pcl::PointCloud<pcl::PointXYZ> cloud;

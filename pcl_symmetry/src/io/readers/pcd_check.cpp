@@ -64,6 +64,34 @@ entryName (std::string_view keyword)
   return (std::string (keyword));
 }
 
+/** PCL's PCD reader goes on reading header entries after DATA, skipping empty and comment
+  * lines, until a line does not begin with an entry name (found by fuzz/fuzz_pcd: binary data
+  * that began with "COLUMNS" was read as a second FIELDS line, and the reader then used freed
+  * memory). Refuses data that begins so; \a pos is where the data starts. */
+void
+checkDataStart (std::string_view head, std::size_t pos, const std::string& path)
+{
+  static const std::vector<std::string> entries{"VERSION", "FIELDS", "SIZE", "TYPE", "COUNT",
+                                                "WIDTH", "HEIGHT", "VIEWPOINT", "POINTS", "DATA"};
+  std::string_view line;
+  for (std::size_t line_start = pos; nextLfLine (head, pos, line); line_start = pos)
+  {
+    if (head[line_start] == '\n')
+      continue; // PCL skips an empty line and a comment, and reads the next line
+    if (line.empty ())
+      return;
+    if (line[0] == '#')
+      continue;
+    const std::size_t end = line.find_first_of (" \t\r");
+    const std::string_view first = line.substr (0, end);
+    const std::string entry = entryName (first);
+    if (!first.empty () && std::find (entries.begin (), entries.end (), entry) != entries.end ())
+      throw InputError (path + ": PCD data begins with \"" + entry +
+                        "\", which PCL's PCD reader would take for another header line");
+    return;
+  }
+}
+
 PcdHeader
 parseHeader (std::string_view head, std::uintmax_t file_size, const std::string& path)
 {
@@ -215,6 +243,7 @@ parseHeader (std::string_view head, std::uintmax_t file_size, const std::string&
   }
   if (header.fields.empty ())
     throw InputError (path + ": PCD header: no FIELDS line");
+  checkDataStart (head, pos, path);
   if (header.sizes.empty ())
     header.sizes.assign (header.fields.size (), 4);
   if (header.types.empty ())
