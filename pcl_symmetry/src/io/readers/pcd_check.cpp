@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <iterator>
 #include <limits>
 #include <string_view>
 #include <vector>
@@ -51,14 +52,15 @@ startsWith (std::string_view text, std::string_view prefix)
 /** The header entry \a keyword is, by PCL's rule of matching entries by their prefix
   * ("FIELDSX" and "COLUMNS" are FIELDS, "SIZES" is SIZE), or \a keyword itself when it is
   * none of them. */
+constexpr const char* kEntries[] = {"VERSION", "FIELDS", "SIZE",      "TYPE",   "COUNT",
+                                    "WIDTH",   "HEIGHT", "VIEWPOINT", "POINTS", "DATA"};
+
 std::string
 entryName (std::string_view keyword)
 {
   if (startsWith (keyword, "COLUMNS"))
     return ("FIELDS");
-  for (const char* entry :
-       {"VERSION", "FIELDS", "SIZE", "TYPE", "COUNT", "WIDTH", "HEIGHT", "VIEWPOINT", "POINTS",
-        "DATA"})
+  for (const char* entry : kEntries)
     if (startsWith (keyword, entry))
       return (entry);
   return (std::string (keyword));
@@ -71,8 +73,6 @@ entryName (std::string_view keyword)
 void
 checkDataStart (std::string_view head, std::size_t pos, const std::string& path)
 {
-  static const std::vector<std::string> entries{"VERSION", "FIELDS", "SIZE", "TYPE", "COUNT",
-                                                "WIDTH", "HEIGHT", "VIEWPOINT", "POINTS", "DATA"};
   std::string_view line;
   for (std::size_t line_start = pos; nextLfLine (head, pos, line); line_start = pos)
   {
@@ -85,7 +85,7 @@ checkDataStart (std::string_view head, std::size_t pos, const std::string& path)
     const std::size_t end = line.find_first_of (" \t\r");
     const std::string_view first = line.substr (0, end);
     const std::string entry = entryName (first);
-    if (!first.empty () && std::find (entries.begin (), entries.end (), entry) != entries.end ())
+    if (!first.empty () && std::find (std::begin (kEntries), std::end (kEntries), entry) != std::end (kEntries))
       throw InputError (path + ": PCD data begins with \"" + entry +
                         "\", which PCL's PCD reader would take for another header line");
     return;
