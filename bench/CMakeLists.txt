@@ -53,6 +53,14 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_detect_quality.cpp)
   pcl_symmetry_set_warnings(bench_detect_quality)
 endif()
 
+# Issues #3 and #5: keypoints and descriptors across the true instances of generated scenes
+# (what the matcher can find at best).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_instance_features.cpp)
+  add_executable(bench_instance_features bench_instance_features.cpp)
+  target_link_libraries(bench_instance_features PRIVATE pcl_symmetry_bench_common)
+  pcl_symmetry_set_warnings(bench_instance_features)
+endif()
+
 # Issue #6: symmetry-based reconstruction (SymmetricReconstruction) against ground truth on
 # generated facades (denoising, hole filling, super-resolution; pcl::MovingLeastSquares as a
 # baseline, header-only) and density / coverage on the real scans, with times.

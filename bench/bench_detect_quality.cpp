@@ -22,6 +22,7 @@
 #include <pcl_symmetry/evaluation/evaluate_symmetry.h>
 #include <pcl_symmetry/evaluation/labelled_truth.h>
 #include <pcl_symmetry/generation/generate_scene.h>
+#include <pcl_symmetry/io/detection_config.h>
 #include <pcl_symmetry/io/scan.h>
 #include <pcl_symmetry/io/scan_io.h>
 
@@ -69,6 +70,8 @@ scene with the goal of issue #5 each row is checked against (definitions: bench/
   --annotation FILE  the CGAL arched-window boxes (default:
                      <source>/bench/data/cgal_building_arched_windows.json)
   --true-normals     give generated scenes their true normals (default: x y z only)
+  --config FILE      detector parameters from a pcl_symmetry_detect config file (default: the
+                     library defaults); threads and seed still come from --threads and --seeds
   --help             this text
 )";
 
@@ -88,6 +91,9 @@ struct Options
   std::string data_dir = PCL_SYMMETRY_BENCH_DATA_DIR;
   std::string annotation = PCL_SYMMETRY_BENCH_ANNOTATION;
   bool true_normals = false;
+  /** The detector's parameters: the defaults, or --config's. */
+  pcl_symmetry::DetectionParameters parameters;
+  std::string config;
 };
 
 std::vector<std::string>
@@ -132,6 +138,10 @@ parse (int argc, char** argv)
       o.annotation = value ();
     else if (arg == "--true-normals")
       o.true_normals = true;
+    else if (arg == "--config") {
+      o.config = value ();
+      o.parameters = pcl_symmetry::readDetectionConfig (o.config);
+    }
     else
       throw std::invalid_argument ("unknown option " + arg + " (see --help)");
   }
@@ -155,6 +165,7 @@ parse (int argc, char** argv)
     throw std::invalid_argument ("--seeds: no seed given");
   if (o.threads < 1 || o.threads > 256)
     throw std::invalid_argument ("--threads: expected 1..256");
+  o.parameters.threads = o.threads;
   return o;
 }
 
@@ -365,12 +376,11 @@ printRow (const Row& row)
   std::fflush (stdout);
 }
 
-/** Run the detector (default parameters, \a threads, \a seed) and fill the common columns. */
+/** Run the detector (\a parameters with \a seed) and fill the common columns. */
 pcl_symmetry::DetectionResult
-detect (const pcl_symmetry::Scan& scan, int threads, std::uint32_t seed, Row& row)
+detect (const pcl_symmetry::Scan& scan, pcl_symmetry::DetectionParameters parameters,
+        std::uint32_t seed, Row& row)
 {
-  pcl_symmetry::DetectionParameters parameters;
-  parameters.threads = threads;
   parameters.seed = seed;
   pcl_symmetry::SymmetryDetector detector;
   detector.setParameters (parameters);
@@ -444,7 +454,7 @@ runGenerated (const std::string& name, std::uint32_t seed, const Options& o)
     const pcl_symmetry::GeneratedScene scene = pcl_symmetry::generateScene (kind, generate);
     const pcl_symmetry::Scan scan =
         scanOfGenerated (scene, o.true_normals, "generated " + name + " seed " + row.seed);
-    const pcl_symmetry::DetectionResult result = detect (scan, o.threads, seed, row);
+    const pcl_symmetry::DetectionResult result = detect (scan, o.parameters, seed, row);
     const Cloud xyz = xyzOf (*scan.cloud);
     const pcl_symmetry::EvaluationResult score =
         pcl_symmetry::evaluateSymmetry (scene.truth, result.symmetry, xyz);
@@ -525,7 +535,7 @@ runNuist (const std::string& name, const std::string& path, std::uint32_t seed, 
     // x y z intensity class instance: class is column_4, instance column_5.
     const pcl_symmetry::SymmetrySet truth =
         pcl_symmetry::truthFromLabels (scan, "column_4", "column_5", {{1, "window"}, {2, "door"}});
-    const pcl_symmetry::DetectionResult result = detect (scan, o.threads, seed, row);
+    const pcl_symmetry::DetectionResult result = detect (scan, o.parameters, seed, row);
     const pcl_symmetry::EvaluationResult score =
         pcl_symmetry::evaluateSymmetry (truth, result.symmetry, xyzOf (*scan.cloud));
     fillScores (score, row, false);
@@ -603,7 +613,7 @@ runCgal (const std::string& name, const std::string& path, std::uint32_t seed, c
   try {
     const Annotation annotation = readAnnotation (o.annotation);
     const pcl_symmetry::Scan scan = pcl_symmetry::readScan (path);
-    const pcl_symmetry::DetectionResult result = detect (scan, o.threads, seed, row);
+    const pcl_symmetry::DetectionResult result = detect (scan, o.parameters, seed, row);
     const std::size_t n = scan.cloud->size ();
     row.sets = std::to_string (result.symmetry.instance_sets.size ()) + " / -";
     row.instances = std::to_string (result.symmetry.numInstances ()) + " / -";
@@ -742,8 +752,9 @@ main (int argc, char** argv)
   for (int i = 0; i < argc; ++i)
     std::printf ("%s%s", i > 0 ? " " : "", argv[i]);
   std::printf ("\n```\n\n");
-  std::printf ("SymmetryDetector, default parameters; threads %d (machine: %u hardware threads, "
+  std::printf ("SymmetryDetector, %s; threads %d (machine: %u hardware threads, "
                "load average %s); generated scenes %s.\n",
+               o.config.empty () ? "default parameters" : ("parameters of " + o.config).c_str (),
                o.threads, std::thread::hardware_concurrency (), loadAverage ().c_str (),
                o.true_normals ? "with their true normals" : "as x y z only (normals estimated)");
 

@@ -530,6 +530,124 @@ TEST (SymmetricRegionGrowing, MirroredCopyOfAnAsymmetricPieceStaysMirrored)
   }
 }
 
+namespace {
+
+/** Grow \a seeds on \a scene (point-wise) with the seed alignment and the refinement after the
+  * first pass switched as given. */
+Grown
+growWith (const Scene& scene, const SymmetrySet& seeds, bool align_seeds, bool refine_transforms)
+{
+  SymmetricRegionGrowing<pcl::PointXYZ, pcl::Normal> growing;
+  growing.setInputCloud (scene.cloud);
+  growing.setInputNormals (scene.normals);
+  growing.setSymmetry (seeds);
+  pcl_symmetry::RegionGrowingParameters parameters = growing.getParameters ();
+  parameters.method = GrowingMethod::point_wise;
+  parameters.align_seeds = align_seeds;
+  parameters.refine_transforms = refine_transforms;
+  growing.setParameters (parameters);
+  Grown out;
+  growing.extract (out.regions);
+  out.result = growing.getResult ();
+  out.statistics = growing.getStatistics ();
+  return out;
+}
+
+/** The reflection across the vertical plane (normal to z) through \a a and \a b. */
+Eigen::Matrix4d
+reflectionThrough (const Eigen::Vector3d& a, const Eigen::Vector3d& b)
+{
+  const Eigen::Vector3d line = Eigen::Vector3d (b.x () - a.x (), b.y () - a.y (), 0.0).normalized ();
+  const Eigen::Vector3d across = line.cross (Eigen::Vector3d::UnitZ ()).normalized ();
+  Eigen::Matrix4d s = Eigen::Matrix4d::Identity ();
+  s.topLeftCorner<3, 3> () -= 2.0 * across * across.transpose ();
+  s.topRightCorner<3, 1> () = 2.0 * across.dot (a) * across;
+  return s;
+}
+
+} // namespace
+
+TEST (SymmetricRegionGrowing, TwoFeatureMirrorImageGetsItsReflectionAtTheSeeds)
+{
+  // An L-shaped bump, a translated copy and a true mirror image, matched by two features each.
+  // Two features with upright normals fit the mirror image as well through a proper motion (the
+  // true reflection after the reflection in the vertical plane through the features): that is
+  // the transform given. The seed alignment must find the reflection, before any growing.
+  const Eigen::Matrix4d mirror = mirroredInX (translated (2.37, 0.06, 0.09));
+  const std::vector<Eigen::Matrix4d> placements = {translated (0, 0, 0), translated (1.21, -0.04, 0.03), mirror};
+  const Scene scene = piecesScene (lShapedBump (), placements, kPieceSpacing, 8);
+  const Piece piece = lShapedBump ();
+  const std::vector<Eigen::Vector3d> features = {piece.point (0.15, -0.125), piece.point (-0.22, 0.15)};
+  const Eigen::Matrix4d proper = mirror * reflectionThrough (features[0], features[1]);
+  ASSERT_GT (determinant (proper), 0.0);
+  for (const Eigen::Vector3d& f : features)  // it fits both features exactly
+    ASSERT_LT (((proper - mirror) * f.homogeneous ()).norm (), 1e-9);
+  const SymmetrySet seeds = seedsWithTransforms (scene, {placements[0], placements[1], proper}, features);
+  const auto& reference = scene.truth.instance_sets.front ().instances.front ().point_indices;
+
+  const Grown aligned = growWith (scene, seeds, true, false);
+  print ("two features, mirror image given a proper motion, seed alignment", score (scene, aligned.result), aligned);
+  ASSERT_EQ (aligned.result.instance_sets.size (), 1u);
+  const auto& instances = aligned.result.instance_sets.front ().instances;
+  ASSERT_EQ (instances.size (), 3u);
+  EXPECT_EQ (aligned.statistics.seed_mirrored, 1u);
+  EXPECT_NEAR (determinant (instances[2].transform), -1.0, 1e-4);
+  const double error = transformError (scene, reference, instances[2].transform, mirror);
+  std::cout << "  instance 2: det " << determinant (instances[2].transform)
+            << ", largest displacement from the truth " << error << " m" << std::endl;
+  EXPECT_LT (error, 0.2 * kPieceSpacing);
+  for (std::size_t j = 0; j < 3; ++j)
+    EXPECT_GE (coveredShare (scene, aligned.result, j), 0.9) << "instance " << j;
+  // With the refinement after growing as well, it stays mirrored (no proper motion explains it).
+  const Grown refined = growWith (scene, seeds, true, true);
+  ASSERT_EQ (refined.result.instance_sets.size (), 1u);
+  ASSERT_EQ (refined.result.instance_sets.front ().instances.size (), 3u);
+  EXPECT_NEAR (determinant (refined.result.instance_sets.front ().instances[2].transform), -1.0, 1e-4);
+
+  // Without the seed alignment the proper motion is grown, and it covers little of the copy.
+  const Grown unaligned = growWith (scene, seeds, false, false);
+  EXPECT_EQ (unaligned.statistics.seed_mirrored, 0u);
+  bool covered = false;
+  for (const auto& set : unaligned.result.instance_sets)
+    if (set.instances.size () == 3)
+      covered = coveredShare (scene, unaligned.result, 2) >= 0.9;
+  EXPECT_FALSE (covered);
+}
+
+TEST (SymmetricRegionGrowing, SeedAlignmentCorrectsAnInaccurateMatch)
+{
+  // Copies of the box-like bump (its flanks fix the motion for point-to-plane ICP; the L's
+  // round bump would leave the turn about it open); copy 1 is given its transform off by
+  // 2 degrees about z and 1.5 cm, as a match of a few features with noisy positions is. The
+  // seed alignment alone (no refinement after growing) brings it within a fifth of the spacing.
+  const std::vector<Eigen::Matrix4d> placements = {translated (0, 0, 0), translated (1.23, 0.07, 0.02),
+                                                   translated (2.41, -0.05, 0.11)};
+  const Scene scene = piecesScene (symmetricBump (), placements, kPieceSpacing, 9);
+  const Piece piece = symmetricBump ();
+  const std::vector<Eigen::Vector3d> features = {piece.point (-0.15, 0.08), piece.point (0.15, 0.08),
+                                                 piece.point (-0.1, -0.1), piece.point (0.1, -0.1)};
+  Eigen::Matrix4d off = Eigen::Matrix4d::Identity ();
+  off.topLeftCorner<3, 3> () = Eigen::AngleAxisd (2.0 * M_PI / 180.0, Eigen::Vector3d::UnitZ ()).toRotationMatrix ();
+  off.topRightCorner<3, 1> () = Eigen::Vector3d (0.012, -0.009, 0.0);
+  const std::vector<Eigen::Matrix4d> given = {placements[0], placements[1] * off, placements[2]};
+  const SymmetrySet seeds = seedsWithTransforms (scene, given, features);
+  const auto& reference = scene.truth.instance_sets.front ().instances.front ().point_indices;
+  const double before = transformError (scene, reference, given[1], placements[1]);
+  ASSERT_GT (before, 1.5 * kPieceSpacing);
+
+  const Grown aligned = growWith (scene, seeds, true, false);
+  ASSERT_EQ (aligned.result.instance_sets.size (), 1u);
+  ASSERT_EQ (aligned.result.instance_sets.front ().instances.size (), 3u);
+  const double after = transformError (scene, reference, aligned.result.instance_sets.front ().instances[1].transform,
+                                       placements[1]);
+  std::cout << "  instance 1: largest displacement from the truth " << before << " m given, " << after
+            << " m after the seed alignment" << std::endl;
+  EXPECT_LT (after, 0.2 * kPieceSpacing);
+  EXPECT_GE (aligned.statistics.seed_aligned, 1u);
+  EXPECT_EQ (aligned.statistics.seed_mirrored, 0u);
+  EXPECT_GE (coveredShare (scene, aligned.result, 1), 0.9);
+}
+
 TEST (SymmetricRegionGrowing, BadInputGivesEmptyRegions)
 {
   pcl::console::setVerbosityLevel (pcl::console::L_ALWAYS);

@@ -287,7 +287,12 @@ SymmetryDetector::detect (const Scan& scan) const
   growing.setParameters (p.growing);
   growing.setNumberOfThreads (static_cast<int> (threads));
   growing.setSearchTree (tree, result.resolved.spacing);
-  growing.setSymmetry (matched, keypoint_points);
+  std::vector<float> keypoint_scales;  // keypoint -> its scale, the seed alignment's radius
+  keypoint_scales.reserve (result.keypoints.size ());
+  for (const PointKeypoint& k : result.keypoints)
+    keypoint_scales.push_back (k.scale);
+  growing.setSymmetry (matched, keypoint_points, keypoint_scales);
+  growing.setAllowReflections (p.matching.allow_reflections);
   growing.setProgressCallback ([&] (double f) {
     report ("growing", f);
     return !(cancel_ && cancel_ ());

@@ -306,6 +306,10 @@ fields ()
         wholeField ("growing.min_hole_points",
                     [] (auto& p) -> auto& { return p.growing.min_hole_points; }, non_negative,
                     "A neighbourhood with fewer points is a hole"),
+        booleanField ("growing.align_seeds",
+                      [] (auto& p) -> auto& { return p.growing.align_seeds; },
+                      "Before growing, align each instance by ICP around its seeds (and try "
+                      "the mirror image where the features leave the handedness open)"),
         booleanField ("growing.refine_transforms",
                       [] (auto& p) -> auto& { return p.growing.refine_transforms; },
                       "Refine each instance's transform with ICP, then grow again"),

@@ -5,6 +5,8 @@ target_sources(pcl_symmetry PRIVATE
   mls_projection.cpp
   point_wise_growing.cpp
   grid_growing.cpp
+  region_alignment.cpp
+  seed_alignment.cpp
   transform_refinement.cpp
   point_residuals.cpp
   grow_symmetric_regions.cpp

@@ -91,6 +91,18 @@ seedPoints (const Instance& instance, const std::vector<int>& feature_points,
   return seeds;
 }
 
+/** The largest scale of \a instance's features (0 when \a feature_scales is empty). */
+float
+seedRadius (const Instance& instance, const std::vector<float>& feature_scales)
+{
+  float radius = 0.0f;
+  for (const int f : instance.feature_indices)
+    if (f >= 0 && static_cast<std::size_t> (f) < feature_scales.size () &&
+        std::isfinite (feature_scales[static_cast<std::size_t> (f)]))
+      radius = std::max (radius, feature_scales[static_cast<std::size_t> (f)]);
+  return radius;
+}
+
 bool
 grow (Context& context, const GrowingProgress& progress, double from, double to)
 {
@@ -147,6 +159,10 @@ growSymmetricRegions (const GrowingInput& input, const SymmetrySet& seeds,
   checkParameters (parameters);
   if (input.cloud_indices.size () != input.points.size ())
     throw ParameterError ("GrowingInput: cloud_indices and points differ in size");
+  if (!input.feature_scales.empty () && input.feature_scales.size () != feature_points.size ())
+    throw ParameterError ("GrowingInput: " + std::to_string (input.feature_scales.size ()) +
+                          " feature_scales for " + std::to_string (feature_points.size ()) +
+                          " feature points");
   GrowingOutput output;
   output.symmetry = seeds;
   output.point_residuals.assign (input.cloud_size, std::numeric_limits<float>::quiet_NaN ());
@@ -169,6 +185,7 @@ growSymmetricRegions (const GrowingInput& input, const SymmetrySet& seeds,
 #ifdef _OPENMP
   context.threads = input.threads > 0 ? input.threads : omp_get_max_threads ();
 #endif
+  context.allow_reflections = input.allow_reflections;
   if (input.normals.size () == input.points.size ())
     context.normals = input.normals;
   growing_detail::repairNormals (context.tree (), parameters.neighbours, context.threads, context.normals);
@@ -195,6 +212,7 @@ growSymmetricRegions (const GrowingInput& input, const SymmetrySet& seeds,
       instance.from_urshape = Eigen::Affine3f (set.instances[i].transform.cast<float> ());
       growing_detail::updateInverse (instance);
       instance.seeds = seedPoints (set.instances[i], feature_points, cloud_to_internal);
+      instance.seed_radius = seedRadius (set.instances[i], input.feature_scales);
       grow_set.members.push_back (static_cast<int> (context.instances.size ()));
       context.instances.push_back (std::move (instance));
       origin.emplace_back (s, i);
@@ -206,6 +224,8 @@ growSymmetricRegions (const GrowingInput& input, const SymmetrySet& seeds,
   if (context.instances.empty ())
     PCL_DEBUG ("[pcl_symmetry::growSymmetricRegions] no instance set with two instances to grow\n");
   if (!context.instances.empty () && input.points.size () >= 3) {
+    if (parameters.align_seeds)
+      growing_detail::alignSeeds (context);
     const bool ok = grow (context, progress, 0.0, 0.45);
     const bool dropped = ok && dropUnsupported (context);
     if (ok && parameters.refine_transforms)

@@ -30,6 +30,8 @@ struct GrowInstance
   Eigen::Affine3f to_urshape = Eigen::Affine3f::Identity ();
   /** Seed points (indices into Context::points). */
   std::vector<int> seeds;
+  /** The largest scale of its seed features (metres); 0 when not given. */
+  float seed_radius = 0.0f;
   /** false once the seed-support check dropped it (or its set): it grows no more. */
   bool active = true;
   /** The transform as given (double), kept exactly unless ICP refined it. */
@@ -72,6 +74,8 @@ struct Context
   double spacing = 0.0;
   /** OpenMP threads of every parallel loop (>= 1). */
   int threads = 1;
+  /** May a stage give an instance a mirrored transform it did not have? */
+  bool allow_reflections = true;
   RegionGrowingParameters parameters;
   Tolerances tolerances;
   GrowingStatistics statistics;

@@ -11,6 +11,13 @@
 namespace pcl_symmetry {
 namespace growing_detail {
 
+/** Ch. 2.4.5, ICP verification, before growing: refine each non-reference instance's transform
+  * by ICP of the data around the reference's seeds onto the data around its own, and take the
+  * mirror image of the transform where the seeds leave the handedness open and the mirror
+  * explains clearly more (RegionGrowingParameters::align_seeds). */
+void
+alignSeeds (Context& context);
+
 /** Ch. 2.5: grow every instance point by point from its seeds; fills context.labels.
   * \return false when \a progress cancelled. */
 bool

@@ -13,8 +13,7 @@
   * region as well (preferProperMotions below). */
 
 #include "growing_stages.h"
-
-#include <Eigen/Cholesky>
+#include "region_alignment.h"
 
 #include <algorithm>
 #include <cmath>
@@ -26,7 +25,6 @@ namespace {
 
 constexpr std::size_t kMaxSourcePoints = 4000;
 constexpr std::size_t kMaxTargetPoints = 20000;
-constexpr int kIterations = 20;
 
 /** Each instance's points (indices into context.points), ascending. */
 std::vector<std::vector<int>>
@@ -39,109 +37,45 @@ regions (const Context& context)
   return out;
 }
 
+/** The points of the cloud within the bounding sphere of \a region, grown by twice the distance
+  * tolerance, ascending. */
 std::vector<int>
-subsample (const std::vector<int>& region, std::size_t max_points)
+dataAround (const Context& context, const std::vector<int>& region)
 {
-  const std::size_t stride = std::max<std::size_t> (1, (region.size () + max_points - 1) / max_points);
+  const auto& points = *context.points;
+  Eigen::Vector3f centre = Eigen::Vector3f::Zero ();
+  for (const int p : region)
+    centre += points[static_cast<std::size_t> (p)];
+  centre /= static_cast<float> (std::max<std::size_t> (1, region.size ()));
+  float radius = 0.0f;
+  for (const int p : region)
+    radius = std::max (radius, (points[static_cast<std::size_t> (p)] - centre).norm ());
+  std::vector<PointKdTree::Match> found;
+  context.tree ().radiusSearch (centre, radius + 2.0f * context.tolerances.distance, found);
   std::vector<int> out;
-  for (std::size_t k = 0; k < region.size (); k += stride)
-    out.push_back (region[k]);
+  out.reserve (found.size ());
+  for (const auto& match : found)
+    out.push_back (static_cast<int> (match.first));
+  std::sort (out.begin (), out.end ());
   return out;
 }
 
-/** Point-to-plane ICP of \a source (mapped by \a map) onto \a target.
-  * \return the correction (identity when there were too few correspondences). */
-Eigen::Affine3f
-alignRegion (const Context& context, const std::vector<int>& source, const std::vector<int>& target,
-             const Eigen::Affine3f& map, bool& ok)
-{
-  const auto& points = *context.points;
-  std::vector<Eigen::Vector3f> target_points;
-  for (const int t : target)
-    target_points.push_back (points[static_cast<std::size_t> (t)]);
-  const PointKdTree tree (target_points);
-  const float max_distance = 2.0f * context.tolerances.distance;
-  const float max_distance2 = max_distance * max_distance;
-
-  Eigen::Vector3d centre = Eigen::Vector3d::Zero ();
-  for (const int s : source)
-    centre += (map * points[static_cast<std::size_t> (s)]).cast<double> ();
-  centre /= static_cast<double> (source.size ());
-
-  Eigen::Affine3d correction = Eigen::Affine3d::Identity ();
-  const Eigen::Affine3d map_d = map.cast<double> ();
-  std::vector<PointKdTree::Match> found;
-  ok = false;
-  for (int iteration = 0; iteration < kIterations; ++iteration) {
-    Eigen::Matrix<double, 6, 6> ata = Eigen::Matrix<double, 6, 6>::Zero ();
-    Eigen::Matrix<double, 6, 1> atb = Eigen::Matrix<double, 6, 1>::Zero ();
-    std::size_t used = 0;
-    for (const int s : source) {
-      const Eigen::Vector3d y = correction * (map_d * points[static_cast<std::size_t> (s)].cast<double> ());
-      tree.nearestKSearch (y.cast<float> (), 1, found);
-      if (found.empty () || found.front ().second > max_distance2)
-        continue;
-      const auto q = static_cast<std::size_t> (target[found.front ().first]);
-      const Eigen::Vector3d n = context.normals[q].cast<double> ();
-      const Eigen::Vector3d yc = y - centre;
-      Eigen::Matrix<double, 6, 1> a;
-      a << yc.cross (n), n;
-      const double b = -n.dot (y - points[q].cast<double> ());
-      ata.noalias () += a * a.transpose ();
-      atb += b * a;
-      ++used;
-    }
-    if (used < 10)
-      return Eigen::Affine3f::Identity ();
-    ok = true;
-    const double damping = 1e-3 * ata.trace () / 6.0 + 1e-12;
-    ata.diagonal ().array () += damping;
-    const Eigen::Matrix<double, 6, 1> x = ata.ldlt ().solve (atb);
-    if (!x.allFinite ())
-      return Eigen::Affine3f::Identity ();
-    const Eigen::Vector3d omega = x.head<3> ();
-    Eigen::Affine3d step = Eigen::Affine3d::Identity ();
-    if (omega.norm () > 0.0)
-      step.linear () = Eigen::AngleAxisd (omega.norm (), omega.normalized ()).toRotationMatrix ();
-    step.translation () = centre - step.linear () * centre + x.tail<3> ();
-    correction = step * correction;
-    if (omega.norm () < 1e-7 && x.tail<3> ().norm () < 1e-7)
-      break;
-  }
-  return correction.cast<float> ();
-}
-
-/** Share of \a source (mapped by \a map) that lands within the distance tolerance of a point
-  * of \a tree (over \a target) with a normal within the normal tolerance. */
-double
-inlierShare (const Context& context, const std::vector<int>& source, const std::vector<int>& target,
-             const PointKdTree& tree, const Eigen::Affine3f& map)
-{
-  if (source.empty ())
-    return 0.0;
-  const auto& points = *context.points;
-  const float max_distance2 = context.tolerances.distance * context.tolerances.distance;
-  std::vector<PointKdTree::Match> found;
-  std::size_t inliers = 0;
-  for (const int s : source) {
-    const Eigen::Vector3f y = map * points[static_cast<std::size_t> (s)];
-    tree.nearestKSearch (y, 1, found);
-    if (found.empty () || found.front ().second > max_distance2)
-      continue;
-    const Eigen::Vector3f n = map.linear () * context.normals[static_cast<std::size_t> (s)];
-    const auto q = static_cast<std::size_t> (target[found.front ().first]);
-    inliers += std::abs (n.dot (context.normals[q])) >= context.tolerances.normal_cos;
-  }
-  return static_cast<double> (inliers) / static_cast<double> (source.size ());
-}
-
 /** A mirrored instance of a set whose other instances are mostly proper motions is replaced by
-  * the proper motion (with the set's most common linear part) that explains its region at
-  * least kProperShare as well: a mirror-symmetric piece (a window) fits both ways, and the
-  * keypoints, which recur in only half the copies, cannot tell which one is meant. The
-  * candidates put one seed point of the reference onto one of the instance's, then ICP. */
+  * the proper motion (with the set's most common linear part) that explains the data around it
+  * at least kProperShare as well, within kProperResidual: a mirror-symmetric piece (a window)
+  * fits both ways, and the keypoints, which recur in only half the copies, cannot tell which
+  * one is meant. The candidates put one seed point of the reference onto one of the
+  * instance's, or keep the centre of the mapped seeds; the best is aligned by ICP, coarse to
+  * fine. */
 constexpr double kProperShare = 0.9;
+/** ... and lays the surfaces nearly as closely: cappedResidual () at most this many times the
+  * mirrored transform's. A street scan sees a window left of the scanner like the mirror
+  * image of one on its right (the reveals shadow the other way), so the proper motion of such
+  * a window fits 2-6 times worse (generated facade, 250k points); a glyph on a relief given the
+  * wrong handedness fits 50-200 times worse, though nearly every point is an inlier either way. */
+constexpr double kProperResidual = 8.0;
 constexpr std::size_t kScoringPoints = 1000;
+constexpr std::size_t kMaxDataPoints = 60000;
 constexpr std::size_t kCandidateScoringPoints = 200;
 constexpr std::size_t kMaxSeeds = 32;
 
@@ -179,18 +113,28 @@ preferProperMotions (Context& context, const std::vector<std::vector<int>>& regi
     }
     const std::vector<int> source = subsample (region[static_cast<std::size_t> (reference)], kScoringPoints);
     const std::vector<int> quick = subsample (source, kCandidateScoringPoints);
-    const std::vector<int> reference_seeds = subsample (context.instances[static_cast<std::size_t> (reference)].seeds, kMaxSeeds);
+    const GrowInstance& reference_instance = context.instances[static_cast<std::size_t> (reference)];
+    const std::vector<int> reference_seeds = subsample (reference_instance.seeds, kMaxSeeds);
+    Eigen::Vector3f seed_centre = Eigen::Vector3f::Zero ();
+    for (const int a : reference_instance.seeds)
+      seed_centre += points[static_cast<std::size_t> (a)];
+    seed_centre /= static_cast<float> (std::max<std::size_t> (1, reference_instance.seeds.size ()));
+    const float scale = reference_instance.seed_radius > 0.0f ? reference_instance.seed_radius
+                                                               : 8.0f * static_cast<float> (context.statistics.spacing);
     std::vector<Eigen::Affine3f> switched (mirrored.size ());
     std::vector<char> better (mirrored.size (), 0);
 #pragma omp parallel for schedule(dynamic, 1) num_threads (context.threads)
     for (long k = 0; k < static_cast<long> (mirrored.size ()); ++k) {
       const int m = mirrored[static_cast<std::size_t> (k)];
-      const std::vector<int> target = subsample (region[static_cast<std::size_t> (m)], kMaxTargetPoints);
+      // All the data around the instance, not only its region: the regions of a flat wall's
+      // windows end where the neighbours' begin, mirror images of each other.
+      const std::vector<int> target = subsample (dataAround (context, region[static_cast<std::size_t> (m)]), kMaxDataPoints);
       std::vector<Eigen::Vector3f> target_points;
       for (const int t : target)
         target_points.push_back (points[static_cast<std::size_t> (t)]);
       const PointKdTree tree (target_points);
       const double current = inlierShare (context, source, target, tree, context.relative (reference, m));
+      const double current_residual = cappedResidual (context, source, target, tree, context.relative (reference, m));
       double best_quick = -1.0;
       Eigen::Affine3f best_map = Eigen::Affine3f::Identity ();
       const std::vector<int> seeds = subsample (context.instances[static_cast<std::size_t> (m)].seeds, kMaxSeeds);
@@ -205,13 +149,25 @@ preferProperMotions (Context& context, const std::vector<std::vector<int>>& regi
             best_map = map;
           }
         }
+      // Or the proper motion that keeps the centre of the mapped reference seeds (of a piece
+      // mirror-symmetric about its middle, the seeds' centre is near that middle).
+      {
+        Eigen::Affine3f map = Eigen::Affine3f::Identity ();
+        map.linear () = consensus;
+        map.translation () = context.relative (reference, m) * seed_centre - consensus * seed_centre;
+        const double share = inlierShare (context, quick, target, tree, map);
+        if (share > best_quick) {
+          best_quick = share;
+          best_map = map;
+        }
+      }
       if (best_quick < 0.0)
         continue;
-      bool ok = false;
-      const Eigen::Affine3f correction = alignRegion (context, subsample (source, kMaxSourcePoints), target, best_map, ok);
-      const Eigen::Affine3f map = ok ? Eigen::Affine3f (correction * best_map) : best_map;
+      const Eigen::Affine3f map = alignCoarseToFine (context, subsample (source, kMaxSourcePoints), target,
+                                                     best_map, scale, best_map * seed_centre);
       const double share = inlierShare (context, source, target, tree, map);
-      if (share >= kProperShare * current && share > 0.0) {
+      const double residual = cappedResidual (context, source, target, tree, map);
+      if (share >= kProperShare * current && share > 0.0 && residual <= kProperResidual * current_residual) {
         switched[static_cast<std::size_t> (k)] =
             map * context.instances[static_cast<std::size_t> (reference)].from_urshape;
         better[static_cast<std::size_t> (k)] = 1;
@@ -255,7 +211,8 @@ refineTransforms (Context& context)
     const Eigen::Affine3f map = context.relative (reference, instance);
     const Eigen::Affine3f correction =
         alignRegion (context, subsample (region[static_cast<std::size_t> (reference)], kMaxSourcePoints),
-                     subsample (region[static_cast<std::size_t> (instance)], kMaxTargetPoints), map, ok);
+                     subsample (region[static_cast<std::size_t> (instance)], kMaxTargetPoints), map,
+                     2.0f * context.tolerances.distance, ok);
     // A correction that moves the region by more than the tolerance would mean ICP slid onto
     // other geometry: measured as the displacement of the region's centre plus the rotation's
     // sweep over the region's radius, so that it does not depend on where the origin is.

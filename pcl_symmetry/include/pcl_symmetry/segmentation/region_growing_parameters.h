@@ -90,6 +90,15 @@ struct PCL_SYMMETRY_EXPORT RegionGrowingParameters
     * only a plane or wall around them fails here. 0 disables the check. */
   double min_seed_support = 0.5;
 
+  /** Seed alignment (ch. 2.4.5, "Robustness to noise": a piece of geometry is copied to the
+    * other instance and ICP must converge there): before growing, each instance's transform is
+    * refined by ICP of the data around the reference's seeds (within their feature scale) onto
+    * the data around its own. When its seeds do not fix the handedness (two features, or
+    * features on a line, whose normals lie in a plane through it), the mirror image of the
+    * transform is aligned too, and it replaces the transform when it explains clearly more
+    * (a mirrored glyph matched by two features). */
+  bool align_seeds = true;
+
   /** Re-estimate every instance's transform with ICP once its region has grown (ch. 2.5,
     * "Improving the accuracy"), then grow again with the refined transforms. A mirrored
     * instance then also takes the proper motion with its set's most common linear part when
@@ -135,6 +144,10 @@ struct PCL_SYMMETRY_EXPORT GrowingStatistics
   int passes = 0;
   /** Instances dropped by the seed-support check. */
   std::size_t unsupported_instances = 0;
+  /** Instances the seed alignment refined, and those of them it gave the mirror image of
+    * their transform. */
+  std::size_t seed_aligned = 0;
+  std::size_t seed_mirrored = 0;
 };
 
 } // namespace pcl_symmetry

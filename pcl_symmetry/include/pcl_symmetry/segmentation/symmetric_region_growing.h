@@ -33,6 +33,13 @@ struct PCL_SYMMETRY_EXPORT GrowingInput
     * (0 = compute it), when the caller has them already; ignored when the size differs. */
   std::shared_ptr<const PointKdTree> tree;
   double spacing = 0.0;
+  /** Optional, parallel to the feature_points of growSymmetricRegions (): the scale of each
+    * feature (metres, the radius of the neighbourhood it describes). The seed alignment
+    * compares instances within this radius of their seeds; empty = 8 point spacings. */
+  std::vector<float> feature_scales;
+  /** Whether the seed alignment may give an instance the mirror image of its transform (when
+    * its seeds cannot tell the two apart). The matcher's setAllowReflections () says the same. */
+  bool allow_reflections = true;
 };
 
 /** \brief The output of the growing core. */
@@ -119,12 +126,24 @@ public:
   /** \brief The discrete symmetry to grow: instance sets with transforms and feature indices.
     * \param[in] feature_points feature index -> index into the input cloud (for the matcher's
     *   result: the keypoint indices of SlippageKeypoint); empty = feature indices are cloud
-    *   indices. */
+    *   indices.
+    * \param[in] feature_scales feature index -> its scale (metres: PointKeypoint::scale), the
+    *   radius within which the seed alignment compares the instances; empty = 8 spacings. */
   void
-  setSymmetry (const SymmetrySet& symmetry, const std::vector<int>& feature_points = {})
+  setSymmetry (const SymmetrySet& symmetry, const std::vector<int>& feature_points = {},
+               const std::vector<float>& feature_scales = {})
   {
     seeds_ = symmetry;
     feature_points_ = feature_points;
+    feature_scales_ = feature_scales;
+  }
+
+  /** \brief May the seed alignment mirror a transform (default true)? Set it as the matcher's
+    * setAllowReflections (). */
+  void
+  setAllowReflections (bool allow)
+  {
+    allow_reflections_ = allow;
   }
 
   /** All parameters at once. \throws ParameterError for an impossible value. */
@@ -209,6 +228,8 @@ private:
   NormalsConstPtr normals_;
   SymmetrySet seeds_;
   std::vector<int> feature_points_;
+  std::vector<float> feature_scales_;
+  bool allow_reflections_ = true;
   RegionGrowingParameters parameters_;
   GrowingProgress progress_;
   int threads_ = 0;

@@ -101,6 +101,8 @@ SymmetricRegionGrowing<PointT, NormalT>::extract (std::vector<pcl::PointIndices>
   input.threads = threads_;
   input.tree = tree_;
   input.spacing = spacing_;
+  input.feature_scales = feature_scales_;
+  input.allow_reflections = allow_reflections_;
   input.points.reserve (indices_->size ());
   for (const auto index : *indices_) {
     const PointT& p = (*input_)[index];

@@ -1,0 +1,156 @@
+/** \file region_alignment.cpp  Point-to-plane ICP between instances and the share of points a
+  * map explains (region_alignment.h). */
+
+#include "region_alignment.h"
+
+#include <Eigen/Cholesky>
+
+#include <algorithm>
+#include <cmath>
+
+namespace pcl_symmetry {
+namespace growing_detail {
+
+namespace {
+
+constexpr int kIterations = 20;
+
+} // namespace
+
+std::vector<int>
+subsample (const std::vector<int>& region, std::size_t max_points)
+{
+  const std::size_t stride = std::max<std::size_t> (1, (region.size () + max_points - 1) / max_points);
+  std::vector<int> out;
+  for (std::size_t k = 0; k < region.size (); k += stride)
+    out.push_back (region[k]);
+  return out;
+}
+
+Eigen::Affine3f
+alignRegion (const Context& context, const std::vector<int>& source, const std::vector<int>& target,
+             const Eigen::Affine3f& map, float max_distance, bool& ok)
+{
+  const auto& points = *context.points;
+  std::vector<Eigen::Vector3f> target_points;
+  for (const int t : target)
+    target_points.push_back (points[static_cast<std::size_t> (t)]);
+  const PointKdTree tree (target_points);
+  const float max_distance2 = max_distance * max_distance;
+
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero ();
+  for (const int s : source)
+    centre += (map * points[static_cast<std::size_t> (s)]).cast<double> ();
+  centre /= static_cast<double> (source.size ());
+
+  Eigen::Affine3d correction = Eigen::Affine3d::Identity ();
+  const Eigen::Affine3d map_d = map.cast<double> ();
+  std::vector<PointKdTree::Match> found;
+  ok = false;
+  for (int iteration = 0; iteration < kIterations; ++iteration) {
+    Eigen::Matrix<double, 6, 6> ata = Eigen::Matrix<double, 6, 6>::Zero ();
+    Eigen::Matrix<double, 6, 1> atb = Eigen::Matrix<double, 6, 1>::Zero ();
+    std::size_t used = 0;
+    for (const int s : source) {
+      const Eigen::Vector3d y = correction * (map_d * points[static_cast<std::size_t> (s)].cast<double> ());
+      tree.nearestKSearch (y.cast<float> (), 1, found);
+      if (found.empty () || found.front ().second > max_distance2)
+        continue;
+      const auto q = static_cast<std::size_t> (target[found.front ().first]);
+      const Eigen::Vector3d n = context.normals[q].cast<double> ();
+      const Eigen::Vector3d yc = y - centre;
+      Eigen::Matrix<double, 6, 1> a;
+      a << yc.cross (n), n;
+      const double b = -n.dot (y - points[q].cast<double> ());
+      ata.noalias () += a * a.transpose ();
+      atb += b * a;
+      ++used;
+    }
+    if (used < 10)
+      return Eigen::Affine3f::Identity ();
+    ok = true;
+    const double damping = 1e-3 * ata.trace () / 6.0 + 1e-12;
+    ata.diagonal ().array () += damping;
+    const Eigen::Matrix<double, 6, 1> x = ata.ldlt ().solve (atb);
+    if (!x.allFinite ())
+      return Eigen::Affine3f::Identity ();
+    const Eigen::Vector3d omega = x.head<3> ();
+    Eigen::Affine3d step = Eigen::Affine3d::Identity ();
+    if (omega.norm () > 0.0)
+      step.linear () = Eigen::AngleAxisd (omega.norm (), omega.normalized ()).toRotationMatrix ();
+    step.translation () = centre - step.linear () * centre + x.tail<3> ();
+    correction = step * correction;
+    if (omega.norm () < 1e-7 && x.tail<3> ().norm () < 1e-7)
+      break;
+  }
+  return correction.cast<float> ();
+}
+
+Eigen::Affine3f
+alignCoarseToFine (const Context& context, const std::vector<int>& source, const std::vector<int>& target,
+                   const Eigen::Affine3f& map, float scale, const Eigen::Vector3f& anchor)
+{
+  const float finest = 2.0f * context.tolerances.distance;
+  Eigen::Affine3f aligned = map;
+  for (float reach = std::max (0.5f * scale, finest);; reach = std::max (0.5f * reach, finest)) {
+    bool ok = false;
+    const Eigen::Affine3f correction = alignRegion (context, source, target, aligned, reach, ok);
+    if (!ok)
+      return map;
+    aligned = correction * aligned;
+    if (reach <= finest)
+      break;
+  }
+  if ((aligned * anchor - map * anchor).norm () > 0.5f * scale)
+    return map;
+  return aligned;
+}
+
+double
+inlierShare (const Context& context, const std::vector<int>& source, const std::vector<int>& target,
+             const PointKdTree& tree, const Eigen::Affine3f& map)
+{
+  if (source.empty ())
+    return 0.0;
+  const auto& points = *context.points;
+  const float max_distance2 = context.tolerances.distance * context.tolerances.distance;
+  std::vector<PointKdTree::Match> found;
+  std::size_t inliers = 0;
+  for (const int s : source) {
+    const Eigen::Vector3f y = map * points[static_cast<std::size_t> (s)];
+    tree.nearestKSearch (y, 1, found);
+    if (found.empty () || found.front ().second > max_distance2)
+      continue;
+    const Eigen::Vector3f n = map.linear () * context.normals[static_cast<std::size_t> (s)];
+    const auto q = static_cast<std::size_t> (target[found.front ().first]);
+    inliers += std::abs (n.dot (context.normals[q])) >= context.tolerances.normal_cos;
+  }
+  return static_cast<double> (inliers) / static_cast<double> (source.size ());
+}
+
+double
+cappedResidual (const Context& context, const std::vector<int>& source, const std::vector<int>& target,
+                const PointKdTree& tree, const Eigen::Affine3f& map)
+{
+  if (source.empty ())
+    return 0.0;
+  const auto& points = *context.points;
+  const double cap = context.tolerances.distance;
+  const float reach2 = 4.0f * context.tolerances.distance * context.tolerances.distance;
+  std::vector<PointKdTree::Match> found;
+  double sum = 0.0;
+  for (const int s : source) {
+    const Eigen::Vector3f y = map * points[static_cast<std::size_t> (s)];
+    tree.nearestKSearch (y, 1, found);
+    double d = cap;
+    if (!found.empty () && found.front ().second <= reach2) {
+      const auto q = static_cast<std::size_t> (target[found.front ().first]);
+      d = std::min (cap, static_cast<double> (std::abs (context.normals[q].dot (y - points[q]))));
+    }
+    sum += d * d;
+  }
+  return sum / static_cast<double> (source.size ());
+}
+
+} // namespace growing_detail
+} // namespace pcl_symmetry

@@ -1,0 +1,53 @@
+#pragma once
+
+/** \file region_alignment.h  (private) What the transform stages share: point-to-plane ICP of
+  * one instance's points onto another's, and the share of points a map explains. */
+
+#include "growing_context.h"
+
+#include <Eigen/Geometry>
+
+#include <cstddef>
+#include <vector>
+
+namespace pcl_symmetry {
+namespace growing_detail {
+
+/** Every ceil (size / max_points)-th entry of \a region: at most \a max_points, spread evenly. */
+std::vector<int>
+subsample (const std::vector<int>& region, std::size_t max_points);
+
+/** \brief Point-to-plane ICP of \a source (indices into context.points, mapped by \a map) onto
+  * \a target, pairing a source point with its nearest target point within \a max_distance.
+  * Damped (Levenberg), so directions the geometry does not constrain stay put.
+  * \param[out] ok whether there were enough pairs (10) for a step
+  * \return the correction to apply after \a map (identity when not ok). */
+Eigen::Affine3f
+alignRegion (const Context& context, const std::vector<int>& source, const std::vector<int>& target,
+             const Eigen::Affine3f& map, float max_distance, bool& ok);
+
+/** \brief alignRegion () coarse to fine: pairing within half the feature \a scale, then
+  * halving down to 2 x the distance tolerance.
+  * \return the aligned map; \a map when ICP had too few pairs or moved \a anchor (the seeds'
+  * centre) by more than half the scale: the matched features are that close already, and a
+  * repeated neighbour is not. */
+Eigen::Affine3f
+alignCoarseToFine (const Context& context, const std::vector<int>& source, const std::vector<int>& target,
+                   const Eigen::Affine3f& map, float scale, const Eigen::Vector3f& anchor);
+
+/** Share of \a source (mapped by \a map) that lands within the distance tolerance of a point
+  * of \a tree (over \a target) with a normal within the normal tolerance. */
+double
+inlierShare (const Context& context, const std::vector<int>& source, const std::vector<int>& target,
+             const PointKdTree& tree, const Eigen::Affine3f& map);
+
+/** Mean squared point-to-plane distance of \a source (mapped by \a map) to its nearest point of
+  * \a tree (over \a target), each distance capped at the distance tolerance (also where the
+  * nearest point is farther than twice it): how closely a map lays one instance's surface on
+  * another's, finer than inlierShare () on shallow relief. */
+double
+cappedResidual (const Context& context, const std::vector<int>& source, const std::vector<int>& target,
+                const PointKdTree& tree, const Eigen::Affine3f& map);
+
+} // namespace growing_detail
+} // namespace pcl_symmetry

@@ -1,0 +1,224 @@
+/** \file seed_alignment.cpp  Before the first growing pass, every instance's transform is
+  * checked on the data around its seeds (thesis ch. 2.4.5, "Robustness to noise": "we use the
+  * transformation matrix to copy a small piece of geometry to the target edge. Only if ICP
+  * converges there, the edge is taken").
+  *
+  * For each instance m other than its set's reference r: the points within kRadiusScales
+  * feature scales of r's seeds are mapped by T_m T_r^-1 and aligned by point-to-plane ICP,
+  * coarse to fine, onto the points around m's seeds. The aligned transform replaces the given
+  * one when it lays the surfaces at least as closely (cappedResidual ()).
+  *
+  * Features alone leave the motion open when r's seeds lie on a line (two features on a
+  * relief glyph, say): a half turn about their mean normal, the reflection in the plane of the
+  * line and that normal, and the reflection across the line fit the features about as well as
+  * the identity, and the matcher cannot tell them apart. Here each of them (the reflections
+  * only when reflections are allowed) is composed onto the transform and aligned as well; it
+  * wins when it brings the residual down to at most kClearlyBetter of the transform's (a piece
+  * symmetric under it fits both ways and keeps its transform). */
+
+#include "growing_stages.h"
+#include "region_alignment.h"
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace pcl_symmetry {
+namespace growing_detail {
+
+namespace {
+
+constexpr std::size_t kSourcePoints = 1500;
+constexpr std::size_t kTargetPoints = 8000;
+/** The compared neighbourhoods reach this many feature scales from the seeds: a feature's
+  * scale is what its descriptor saw, and two features on a relief glyph see one bump each,
+  * equal under a mirror or a half turn; three scales hold the glyph around them. */
+constexpr float kRadiusScales = 3.0f;
+/** The seed scale when no feature scale was given, in point spacings. */
+constexpr float kDefaultRadiusSpacings = 8.0f;
+/** The target neighbourhood reaches this much farther than the source's, for misalignment. */
+constexpr float kTargetMargin = 1.5f;
+/** An alternative motion must bring the residual down to this share of the transform's. */
+constexpr double kClearlyBetter = 0.5;
+
+/** The points within \a radius of any of \a seeds, ascending. */
+std::vector<int>
+neighbourhood (const Context& context, const std::vector<int>& seeds, float radius)
+{
+  std::vector<int> out;
+  std::vector<PointKdTree::Match> found;
+  for (const int s : seeds) {
+    context.tree ().radiusSearch ((*context.points)[static_cast<std::size_t> (s)], radius, found);
+    for (const auto& match : found)
+      out.push_back (static_cast<int> (match.first));
+  }
+  std::sort (out.begin (), out.end ());
+  out.erase (std::unique (out.begin (), out.end ()), out.end ());
+  return out;
+}
+
+/** The motions of the reference onto itself that \a seeds cannot rule out, beside the
+  * identity, when the seeds lie on a line (within the distance tolerance): with n the seeds'
+  * mean normal across the line, the reflection in the plane of the line and n, the half turn
+  * about n through the seeds' centre (the features' ends swapped), and their product, the
+  * reflection in the plane across the line. Reflections only when \a reflections. None when the
+  * seeds span a plane: then they fix the motion. */
+std::vector<Eigen::Affine3f>
+seedAmbiguities (const Context& context, const std::vector<int>& seeds, bool reflections)
+{
+  if (seeds.size () < 2)
+    return {};
+  const auto& points = *context.points;
+  Eigen::Vector3f centre = Eigen::Vector3f::Zero ();
+  for (const int s : seeds)
+    centre += points[static_cast<std::size_t> (s)];
+  centre /= static_cast<float> (seeds.size ());
+  Eigen::Matrix3f scatter = Eigen::Matrix3f::Zero ();
+  for (const int s : seeds) {
+    const Eigen::Vector3f d = points[static_cast<std::size_t> (s)] - centre;
+    scatter += d * d.transpose ();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3f> pca (scatter);
+  const Eigen::Vector3f line = pca.eigenvectors ().col (2);
+  for (const int s : seeds) {
+    const Eigen::Vector3f d = points[static_cast<std::size_t> (s)] - centre;
+    if ((d - d.dot (line) * line).norm () > context.tolerances.distance)
+      return {};
+  }
+  // The normals' mean direction across the line (signs aligned with the first).
+  const Eigen::Vector3f first = context.normals[static_cast<std::size_t> (seeds.front ())];
+  Eigen::Vector3f mean = Eigen::Vector3f::Zero ();
+  for (const int s : seeds) {
+    const Eigen::Vector3f n = context.normals[static_cast<std::size_t> (s)];
+    mean += n.dot (first) < 0.0f ? -n : n;
+  }
+  mean -= mean.dot (line) * line;
+  if (mean.norm () < 1e-6f)
+    return {};  // normals along the line: no plane through it holds them
+  const Eigen::Vector3f up = mean.normalized ();
+  const Eigen::Vector3f across = line.cross (up).normalized ();
+  const auto about = [&centre] (const Eigen::Matrix3f& linear) {
+    Eigen::Affine3f motion = Eigen::Affine3f::Identity ();
+    motion.linear () = linear;
+    motion.translation () = centre - linear * centre;
+    return motion;
+  };
+  const Eigen::Matrix3f identity = Eigen::Matrix3f::Identity ();
+  std::vector<Eigen::Affine3f> out{about (2.0f * up * up.transpose () - identity)};  // half turn
+  if (reflections) {
+    out.push_back (about (identity - 2.0f * across * across.transpose ()));
+    out.push_back (about (identity - 2.0f * line * line.transpose ()));
+  }
+  return out;
+}
+
+struct Job
+{
+  int reference = 0;
+  int instance = 0;
+  /** The seeds' feature scale, and the radius of the compared neighbourhoods. */
+  float scale = 0.0f;
+  float radius = 0.0f;
+  /** The reference's self-motions its seeds leave open (seedAmbiguities ()). */
+  const std::vector<Eigen::Affine3f>* alternatives = nullptr;
+  const std::vector<int>* source = nullptr;
+  Eigen::Vector3f anchor = Eigen::Vector3f::Zero ();
+};
+
+} // namespace
+
+void
+alignSeeds (Context& context)
+{
+  const auto& points = *context.points;
+  const float fallback = kDefaultRadiusSpacings * static_cast<float> (context.statistics.spacing);
+  std::vector<std::vector<int>> sources (context.sets.size ());
+  std::vector<std::vector<Eigen::Affine3f>> alternatives (context.sets.size ());
+  std::vector<Job> jobs;
+  for (std::size_t s = 0; s < context.sets.size (); ++s) {
+    const GrowSet& set = context.sets[s];
+    if (set.members.size () < 2)
+      continue;
+    const GrowInstance& reference = context.instances[static_cast<std::size_t> (set.members.front ())];
+    if (reference.seeds.empty ())
+      continue;
+    Job job;
+    job.reference = set.members.front ();
+    job.scale = std::max (reference.seed_radius > 0.0f ? reference.seed_radius : fallback,
+                          2.0f * context.tolerances.distance);
+    job.radius = kRadiusScales * job.scale;
+    sources[s] = subsample (neighbourhood (context, reference.seeds, job.radius), kSourcePoints);
+    job.source = &sources[s];
+    alternatives[s] = seedAmbiguities (context, reference.seeds, context.allow_reflections);
+    job.alternatives = &alternatives[s];
+    for (const int seed : reference.seeds)
+      job.anchor += points[static_cast<std::size_t> (seed)];
+    job.anchor /= static_cast<float> (reference.seeds.size ());
+    for (std::size_t m = 1; m < set.members.size (); ++m)
+      if (!context.instances[static_cast<std::size_t> (set.members[m])].seeds.empty ()) {
+        job.instance = set.members[m];
+        jobs.push_back (job);
+      }
+  }
+
+  std::vector<Eigen::Affine3f> chosen (jobs.size ());
+  std::vector<char> changed (jobs.size (), 0), mirrored (jobs.size (), 0);
+#pragma omp parallel for schedule(dynamic, 1) num_threads (context.threads)
+  for (long j = 0; j < static_cast<long> (jobs.size ()); ++j) {
+    const Job& job = jobs[static_cast<std::size_t> (j)];
+    const std::vector<int>& source = *job.source;
+    const std::vector<int> target = subsample (
+        neighbourhood (context, context.instances[static_cast<std::size_t> (job.instance)].seeds,
+                       kTargetMargin * job.radius),
+        kTargetPoints);
+    if (source.size () < 10 || target.size () < 10)
+      continue;
+    std::vector<Eigen::Vector3f> target_points;
+    target_points.reserve (target.size ());
+    for (const int t : target)
+      target_points.push_back (points[static_cast<std::size_t> (t)]);
+    const PointKdTree tree (std::move (target_points));
+
+    const Eigen::Affine3f given = context.relative (job.reference, job.instance);
+    const double given_residual = cappedResidual (context, source, target, tree, given);
+    double best_residual = given_residual;
+    Eigen::Affine3f best = given;
+    const Eigen::Affine3f aligned = alignCoarseToFine (context, source, target, given, job.scale, job.anchor);
+    const double aligned_residual = cappedResidual (context, source, target, tree, aligned);
+    if (aligned_residual <= best_residual) {
+      best_residual = aligned_residual;
+      best = aligned;
+    }
+    // An alternative replaces it when clearly better: at most half the residual (a piece
+    // symmetric under the alternative keeps its transform).
+    double alternative_residual = best_residual;
+    for (const Eigen::Affine3f& motion : *job.alternatives) {
+      const Eigen::Affine3f image = given * motion;
+      const Eigen::Affine3f image_aligned = alignCoarseToFine (context, source, target, image, job.scale, job.anchor);
+      const double residual = cappedResidual (context, source, target, tree, image_aligned);
+      if (residual <= kClearlyBetter * best_residual && residual < alternative_residual) {
+        alternative_residual = residual;
+        best = image_aligned;
+        mirrored[static_cast<std::size_t> (j)] = motion.linear ().determinant () < 0.0f;
+      }
+    }
+    if (!best.isApprox (given)) {
+      chosen[static_cast<std::size_t> (j)] = best * context.instances[static_cast<std::size_t> (job.reference)].from_urshape;
+      changed[static_cast<std::size_t> (j)] = 1;
+    }
+  }
+  for (std::size_t j = 0; j < jobs.size (); ++j)
+    if (changed[j]) {
+      GrowInstance& instance = context.instances[static_cast<std::size_t> (jobs[j].instance)];
+      instance.from_urshape = chosen[j];
+      instance.refined = true;
+      updateInverse (instance);
+      ++context.statistics.seed_aligned;
+      context.statistics.seed_mirrored += mirrored[j] ? 1 : 0;
+    }
+}
+
+} // namespace growing_detail
+} // namespace pcl_symmetry
