@@ -648,6 +648,49 @@ TEST (SymmetricRegionGrowing, SeedAlignmentCorrectsAnInaccurateMatch)
   EXPECT_GE (coveredShare (scene, aligned.result, 1), 0.9);
 }
 
+TEST (SymmetricRegionGrowing, SetCompletionFindsTheInstanceTheMatchingMissed)
+{
+  // Four box-like bumps in a row; the matching found the first three. The composition
+  // T_2 T_1^-1 T_2 puts the pattern on the fourth, which then joins the set and grows.
+  const std::vector<Eigen::Matrix4d> placements = {translated (0, 0, 0), translated (1.2, 0.03, 0.0),
+                                                   translated (2.4, 0.06, 0.0), translated (3.6, 0.09, 0.0)};
+  const Scene scene = piecesScene (symmetricBump (), placements, kPieceSpacing, 10);
+  const Piece piece = symmetricBump ();
+  const std::vector<Eigen::Vector3d> features = {piece.point (-0.15, 0.08), piece.point (0.15, 0.08),
+                                                 piece.point (-0.1, -0.1), piece.point (0.1, -0.1)};
+  SymmetrySet seeds = seedsWithTransforms (scene, placements, features);
+  seeds.instance_sets.front ().instances.pop_back ();  // the missed one
+  const auto& reference = scene.truth.instance_sets.front ().instances.front ().point_indices;
+
+  const Grown completed = growWith (scene, seeds, true, true);
+  print ("four in a row, three matched", score (scene, completed.result), completed);
+  ASSERT_EQ (completed.result.instance_sets.size (), 1u);
+  const auto& instances = completed.result.instance_sets.front ().instances;
+  ASSERT_EQ (instances.size (), 4u);
+  EXPECT_EQ (completed.statistics.completed_instances, 1u);
+  EXPECT_EQ (completed.result.validate (scene.cloud->size ()), "");
+  EXPECT_EQ (instances[3].id, 4);  // a new id after the given ones
+  for (std::size_t j = 0; j < 4; ++j)
+    EXPECT_GE (coveredShare (scene, completed.result, j), 0.9) << "instance " << j;
+  const double error = transformError (scene, reference, instances[3].transform, placements[3]);
+  std::cout << "  instance 3: largest displacement from the truth " << error << " m" << std::endl;
+  EXPECT_LT (error, 0.2 * kPieceSpacing);
+
+  // Without the completion the fourth stays unfound.
+  SymmetricRegionGrowing<pcl::PointXYZ, pcl::Normal> growing;
+  growing.setInputCloud (scene.cloud);
+  growing.setInputNormals (scene.normals);
+  growing.setSymmetry (seeds);
+  pcl_symmetry::RegionGrowingParameters parameters = growing.getParameters ();
+  parameters.complete_sets = false;
+  growing.setParameters (parameters);
+  std::vector<pcl::PointIndices> regions;
+  growing.extract (regions);
+  ASSERT_EQ (growing.getResult ().instance_sets.size (), 1u);
+  EXPECT_EQ (growing.getResult ().instance_sets.front ().instances.size (), 3u);
+  EXPECT_EQ (growing.getStatistics ().completed_instances, 0u);
+}
+
 TEST (SymmetricRegionGrowing, BadInputGivesEmptyRegions)
 {
   pcl::console::setVerbosityLevel (pcl::console::L_ALWAYS);

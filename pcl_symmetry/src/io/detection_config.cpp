@@ -310,6 +310,10 @@ fields ()
                       [] (auto& p) -> auto& { return p.growing.align_seeds; },
                       "Before growing, align each instance by ICP around its seeds (and try "
                       "the mirror image where the features leave the handedness open)"),
+        booleanField ("growing.complete_sets",
+                      [] (auto& p) -> auto& { return p.growing.complete_sets; },
+                      "After the first pass, add the instances a composition of a set's "
+                      "transforms finds in free data"),
         booleanField ("growing.refine_transforms",
                       [] (auto& p) -> auto& { return p.growing.refine_transforms; },
                       "Refine each instance's transform with ICP, then grow again"),

@@ -103,6 +103,17 @@ seedRadius (const Instance& instance, const std::vector<float>& feature_scales)
   return radius;
 }
 
+/** Each instance's points (indices into context.points), ascending. */
+std::vector<std::vector<int>>
+regionsOf (const Context& context)
+{
+  std::vector<std::vector<int>> out (context.instances.size ());
+  for (std::size_t p = 0; p < context.labels.size (); ++p)
+    if (context.labels[p] != kUnlabelled)
+      out[static_cast<std::size_t> (context.labels[p])].push_back (static_cast<int> (p));
+  return out;
+}
+
 bool
 grow (Context& context, const GrowingProgress& progress, double from, double to)
 {
@@ -200,6 +211,7 @@ growSymmetricRegions (const GrowingInput& input, const SymmetrySet& seeds,
 
   // Instances and their seeds; sets with fewer than two instances cannot be compared.
   std::vector<std::pair<std::size_t, std::size_t>> origin;  // (set, instance) in seeds
+  std::vector<std::size_t> set_origin;                      // context set -> set in seeds
   for (std::size_t s = 0; s < seeds.instance_sets.size (); ++s) {
     const InstanceSet& set = seeds.instance_sets[s];
     if (set.instances.size () < 2)
@@ -218,6 +230,7 @@ growSymmetricRegions (const GrowingInput& input, const SymmetrySet& seeds,
       origin.emplace_back (s, i);
     }
     context.sets.push_back (std::move (grow_set));
+    set_origin.push_back (s);
   }
   context.labels.assign (input.points.size (), kUnlabelled);
 
@@ -230,16 +243,28 @@ growSymmetricRegions (const GrowingInput& input, const SymmetrySet& seeds,
     const bool dropped = ok && dropUnsupported (context);
     if (ok && parameters.refine_transforms)
       growing_detail::refineTransforms (context);
-    if (ok && (dropped || parameters.refine_transforms))
+    if (ok && parameters.complete_sets)
+      context.statistics.completed_instances = growing_detail::completeSets (context, regionsOf (context));
+    if (ok && (dropped || parameters.refine_transforms || context.statistics.completed_instances > 0))
       grow (context, progress, 0.5, 0.9);  // a cancelled growing keeps what it has
   }
   const std::vector<float> residuals = growing_detail::pointResiduals (context);
 
+  // Instances the set completion added join their sets in the result, with new ids.
+  int next_id = 0;
+  for (const auto& set : seeds.instance_sets)
+    for (const auto& instance : set.instances)
+      next_id = std::max (next_id, instance.id);
+  for (std::size_t k = origin.size (); k < context.instances.size (); ++k) {
+    const std::size_t s = set_origin[static_cast<std::size_t> (context.instances[k].set)];
+    Instance instance;
+    instance.id = ++next_id;
+    output.symmetry.instance_sets[s].instances.push_back (instance);
+    origin.emplace_back (s, output.symmetry.instance_sets[s].instances.size () - 1);
+  }
+
   // Gather: per instance its cloud indices (ascending) and residuals.
-  std::vector<std::vector<int>> regions (context.instances.size ());
-  for (std::size_t p = 0; p < context.labels.size (); ++p)
-    if (context.labels[p] != kUnlabelled)
-      regions[static_cast<std::size_t> (context.labels[p])].push_back (static_cast<int> (p));
+  const std::vector<std::vector<int>> regions = regionsOf (context);
   SymmetrySet& result = output.symmetry;
   for (auto& set : result.instance_sets)
     for (auto& instance : set.instances) {

@@ -35,6 +35,14 @@ growOnGrid (Context& context, const GrowingProgress& progress);
 void
 refineTransforms (Context& context);
 
+/** Ch. 2.4.5, second stage, after the first pass: add to each set the instances the matching
+  * missed, where a composition T_a T_b^-1 T_c of its members maps the reference's \a region
+  * (per instance, from the first pass) onto free data as well as its members do. New
+  * instances are appended to context.instances and their set's members.
+  * \return how many were added. */
+std::size_t
+completeSets (Context& context, const std::vector<std::vector<int>>& region);
+
 /** Per point: median point-to-plane distance of its images in (up to 6) other instances of
   * its set to the data there; NaN for unlabelled points. */
 std::vector<float>

@@ -152,5 +152,39 @@ cappedResidual (const Context& context, const std::vector<int>& source, const st
   return sum / static_cast<double> (source.size ());
 }
 
+DataFit
+fitToData (const Context& context, const std::vector<int>& source, const std::vector<int>& target,
+           const PointKdTree& tree, const Eigen::Affine3f& map)
+{
+  DataFit fit;
+  if (source.empty ())
+    return fit;
+  const auto& points = *context.points;
+  const double cap = context.tolerances.distance;
+  const float cap2 = context.tolerances.distance * context.tolerances.distance;
+  const float reach2 = 4.0f * cap2;
+  std::vector<PointKdTree::Match> found;
+  std::size_t covered = 0, inliers = 0;
+  double sum = 0.0;
+  for (const int s : source) {
+    const Eigen::Vector3f y = map * points[static_cast<std::size_t> (s)];
+    tree.nearestKSearch (y, 1, found);
+    if (found.empty () || found.front ().second > reach2)
+      continue;
+    ++covered;
+    const auto q = static_cast<std::size_t> (target[found.front ().first]);
+    const double d = std::min (cap, static_cast<double> (std::abs (context.normals[q].dot (y - points[q]))));
+    sum += d * d;
+    const Eigen::Vector3f n = map.linear () * context.normals[static_cast<std::size_t> (s)];
+    inliers += found.front ().second <= cap2 && std::abs (n.dot (context.normals[q])) >= context.tolerances.normal_cos;
+  }
+  fit.covered = static_cast<double> (covered) / static_cast<double> (source.size ());
+  if (covered > 0) {
+    fit.share = static_cast<double> (inliers) / static_cast<double> (covered);
+    fit.residual = sum / static_cast<double> (covered);
+  }
+  return fit;
+}
+
 } // namespace growing_detail
 } // namespace pcl_symmetry

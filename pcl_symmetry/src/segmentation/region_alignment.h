@@ -49,5 +49,18 @@ double
 cappedResidual (const Context& context, const std::vector<int>& source, const std::vector<int>& target,
                 const PointKdTree& tree, const Eigen::Affine3f& map);
 
+/** How \a source, mapped by \a map, lies on the data of \a tree (over \a target), holes aside:
+  * the share of its points with data within twice the distance tolerance (covered), and over
+  * those, the share of inliers (inlierShare ()'s test) and the capped residual. */
+struct DataFit
+{
+  double covered = 0.0;
+  double share = 0.0;
+  double residual = 0.0;
+};
+DataFit
+fitToData (const Context& context, const std::vector<int>& source, const std::vector<int>& target,
+           const PointKdTree& tree, const Eigen::Affine3f& map);
+
 } // namespace growing_detail
 } // namespace pcl_symmetry

@@ -106,6 +106,13 @@ struct PCL_SYMMETRY_EXPORT RegionGrowingParameters
     * ways; the keypoints cannot tell which is meant). */
   bool refine_transforms = true;
 
+  /** Set completion (ch. 2.4.5, second stage: search the found pattern in the remaining data):
+    * after the first pass, wherever a composition T_a T_b^-1 T_c of a set's transforms maps
+    * the reference's region onto data no instance holds, and explains it as well as the
+    * set's own instances do, a new instance joins the set and grows in the second pass (the
+    * window the keypoints missed in a row of windows). */
+  bool complete_sets = true;
+
   /** ICP runs when an instance has at least this many points. */
   std::size_t refine_min_points = 50;
 
@@ -148,6 +155,8 @@ struct PCL_SYMMETRY_EXPORT GrowingStatistics
     * their transform. */
   std::size_t seed_aligned = 0;
   std::size_t seed_mirrored = 0;
+  /** Instances the set completion added. */
+  std::size_t completed_instances = 0;
 };
 
 } // namespace pcl_symmetry

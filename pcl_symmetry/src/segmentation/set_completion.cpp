@@ -1,0 +1,265 @@
+/** \file set_completion.cpp  After the first growing pass, each instance set looks for the
+  * instances the feature matching missed (ch. 2.4.5, second stage: "we take random edges of
+  * the found class members and search for them in the remaining data").
+  *
+  * The instances of a set are images of one urshape, so T_a T_b^-1 T_c, for members a, b, c,
+  * is where the pattern a, b repeats from c: the next window of a row, the one below, a
+  * mirror image's partner. Each such composition that puts most of the reference's seeds on
+  * data no instance holds, and the seeds' centre away from every member's, is a candidate.
+  * The reference's region near its seeds, mapped by it, is scored against all the data there
+  * (inlier share, then capped residual after coarse-to-fine ICP; holes aside); a candidate
+  * joins the set when it explains the data as well as the set's own members do
+  * (kShareOfMembers, kResidualOfMembers of their medians).
+  * The second growing pass then grows it with the others. */
+
+#include "growing_stages.h"
+#include "region_alignment.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <vector>
+
+namespace pcl_symmetry {
+namespace growing_detail {
+
+namespace {
+
+constexpr std::size_t kScoringPoints = 1000;
+constexpr std::size_t kQuickPoints = 200;
+constexpr std::size_t kMaxTargetPoints = 20000;
+/** The scored part of the reference region: within this many seed scales of its seeds. */
+constexpr float kSourceScales = 3.0f;
+/** Reference seeds that probe whether a candidate lands on free data. */
+constexpr std::size_t kProbeSeeds = 8;
+/** Candidates aligned and scored in full per set, per member. */
+constexpr std::size_t kFullPerMember = 4;
+/** A candidate must explain this share of the members' median inlier share ... */
+constexpr double kShareOfMembers = 0.9;
+/** ... with at most this multiple of their median capped residual. */
+constexpr double kResidualOfMembers = 2.0;
+/** Holes (occlusion shadows) aside, but a candidate must find data under this share of the
+  * reference region. */
+constexpr double kMinCovered = 0.5;
+/** The seed scale when no feature scale was given, in point spacings. */
+constexpr float kDefaultScaleSpacings = 8.0f;
+
+double
+median (std::vector<double> values)
+{
+  if (values.empty ())
+    return 0.0;
+  const std::size_t middle = values.size () / 2;
+  std::nth_element (values.begin (), values.begin () + static_cast<std::ptrdiff_t> (middle), values.end ());
+  return values[middle];
+}
+
+struct Candidate
+{
+  Eigen::Affine3f from_urshape = Eigen::Affine3f::Identity ();
+  Eigen::Vector3f anchor = Eigen::Vector3f::Zero ();
+  double quick_share = 0.0;
+};
+
+} // namespace
+
+std::size_t
+completeSets (Context& context, const std::vector<std::vector<int>>& region)
+{
+  const auto& points = *context.points;
+  std::vector<int> all (points.size ());
+  std::iota (all.begin (), all.end (), 0);
+  const PointKdTree& tree = context.tree ();
+  std::vector<PointKdTree::Match> found;
+  std::size_t added = 0;
+
+  const std::size_t num_sets = context.sets.size ();
+  for (std::size_t s = 0; s < num_sets; ++s) {
+    const std::vector<int> members = context.sets[s].members;
+    if (members.size () < 2)
+      continue;
+    const int reference = members.front ();
+    const GrowInstance& ref = context.instances[static_cast<std::size_t> (reference)];
+    const std::vector<int>& ref_region = region[static_cast<std::size_t> (reference)];
+    if (ref.seeds.empty () || ref_region.size () < 10)
+      continue;
+    const float scale = ref.seed_radius > 0.0f ? ref.seed_radius
+                                               : kDefaultScaleSpacings * static_cast<float> (context.statistics.spacing);
+    // Scored on the region near the seeds, where the pattern is distinctive (a glyph's region
+    // reaches far over the flat wall around it, which fits anywhere).
+    std::vector<int> near_seeds;
+    {
+      std::vector<char> in_region (points.size (), 0);
+      for (const int p : ref_region)
+        in_region[static_cast<std::size_t> (p)] = 1;
+      std::vector<int> around;
+      for (const int seed : ref.seeds) {
+        tree.radiusSearch (points[static_cast<std::size_t> (seed)], kSourceScales * scale, found);
+        for (const auto& match : found)
+          if (in_region[match.first])
+            around.push_back (static_cast<int> (match.first));
+      }
+      std::sort (around.begin (), around.end ());
+      around.erase (std::unique (around.begin (), around.end ()), around.end ());
+      near_seeds = around.size () >= 10 ? around : ref_region;
+    }
+    const std::vector<int> source = subsample (near_seeds, kScoringPoints);
+    const std::vector<int> quick = subsample (source, kQuickPoints);
+
+    // The reference seeds' centre (in the cloud and in the urshape frame), where each member
+    // puts it, and the sphere around the reference region.
+    Eigen::Vector3f seed_centre = Eigen::Vector3f::Zero ();
+    for (const int seed : ref.seeds)
+      seed_centre += points[static_cast<std::size_t> (seed)];
+    seed_centre /= static_cast<float> (ref.seeds.size ());
+    const Eigen::Vector3f centre = ref.to_urshape * seed_centre;
+    Eigen::Vector3f region_centre = Eigen::Vector3f::Zero ();
+    for (const int p : ref_region)
+      region_centre += points[static_cast<std::size_t> (p)];
+    region_centre /= static_cast<float> (ref_region.size ());
+    float region_radius = 0.0f;
+    for (const int p : ref_region)
+      region_radius = std::max (region_radius, (points[static_cast<std::size_t> (p)] - region_centre).norm ());
+    std::vector<Eigen::Vector3f> anchors;
+    std::vector<double> shares, residuals;
+    for (const int m : members) {
+      const GrowInstance& member = context.instances[static_cast<std::size_t> (m)];
+      anchors.push_back (member.from_urshape * centre);
+      const Eigen::Affine3f map = context.relative (reference, m);
+      const DataFit fit = fitToData (context, source, all, tree, map);
+      shares.push_back (fit.share);
+      residuals.push_back (fit.residual);
+    }
+    // Instances closer than half the closest two members are the same instance.
+    float closest = std::numeric_limits<float>::max ();
+    for (std::size_t a = 0; a < anchors.size (); ++a)
+      for (std::size_t b = a + 1; b < anchors.size (); ++b)
+        closest = std::min (closest, (anchors[a] - anchors[b]).norm ());
+    const float apart = 0.5f * std::min (closest, 4.0f * scale);
+    const double min_share = kShareOfMembers * median (shares);
+    // (plus a floor for noise-free data, where two samplings of one surface differ by little
+    // more than rounding: a fiftieth of the distance tolerance, squared)
+    const double floor = 4e-4 * context.tolerances.distance * context.tolerances.distance;
+    const double max_residual = kResidualOfMembers * median (residuals) + floor;
+    const auto isNew = [&] (const Eigen::Vector3f& where, const std::vector<Eigen::Vector3f>& taken) {
+      for (const Eigen::Vector3f& t : taken)
+        if ((t - where).norm () < apart)
+          return false;
+      return true;
+    };
+
+    // Does a map put most of the reference seeds on data no instance holds?
+    const std::vector<int> probe_seeds = subsample (ref.seeds, kProbeSeeds);
+    const auto onFreeData = [&] (const Eigen::Affine3f& map) {
+      std::size_t free = 0;
+      for (const int seed : probe_seeds) {
+        tree.nearestKSearch (map * points[static_cast<std::size_t> (seed)], 1, found);
+        free += !found.empty () && std::sqrt (found.front ().second) <= 2.0f * context.tolerances.distance &&
+                context.labels[found.front ().first] == kUnlabelled;
+      }
+      return 2 * free >= probe_seeds.size ();
+    };
+
+    // Compositions T_a T_b^-1 T_c that land on free data.
+    std::vector<Candidate> candidates;
+    std::vector<Eigen::Vector3f> proposed = anchors;
+    for (const int a : members)
+      for (const int b : members) {
+        if (a == b)
+          continue;
+        const Eigen::Affine3f step = context.instances[static_cast<std::size_t> (a)].from_urshape *
+                                     context.instances[static_cast<std::size_t> (b)].to_urshape;
+        for (const int c : members) {
+          Candidate candidate;
+          candidate.from_urshape = step * context.instances[static_cast<std::size_t> (c)].from_urshape;
+          candidate.anchor = candidate.from_urshape * centre;
+          if (!isNew (candidate.anchor, proposed))
+            continue;
+          if (!onFreeData (candidate.from_urshape * ref.to_urshape))
+            continue;
+          proposed.push_back (candidate.anchor);
+          candidates.push_back (candidate);
+        }
+      }
+    if (candidates.empty ())
+      continue;
+
+#pragma omp parallel for schedule(dynamic, 16) num_threads (context.threads)
+    for (long k = 0; k < static_cast<long> (candidates.size ()); ++k) {
+      Candidate& candidate = candidates[static_cast<std::size_t> (k)];
+      const DataFit fit = fitToData (context, quick, all, tree, candidate.from_urshape * ref.to_urshape);
+      candidate.quick_share = fit.covered >= kMinCovered ? fit.share : 0.0;
+    }
+    std::vector<std::size_t> order (candidates.size ());
+    std::iota (order.begin (), order.end (), 0);
+    std::stable_sort (order.begin (), order.end (), [&] (std::size_t x, std::size_t y) {
+      return candidates[x].quick_share > candidates[y].quick_share;
+    });
+    const std::size_t full = std::min (order.size (), kFullPerMember * members.size ());
+
+    // Align and score the best in full; accept the good ones, best first, apart from each other.
+    std::vector<Eigen::Affine3f> aligned (full);
+    std::vector<double> share (full, 0.0), residual (full, 0.0);
+#pragma omp parallel for schedule(dynamic, 1) num_threads (context.threads)
+    for (long k = 0; k < static_cast<long> (full); ++k) {
+      std::vector<PointKdTree::Match> found_k;
+      const Candidate& candidate = candidates[order[static_cast<std::size_t> (k)]];
+      const Eigen::Affine3f map = candidate.from_urshape * ref.to_urshape;
+      if (candidate.quick_share < min_share * kShareOfMembers) {
+        aligned[static_cast<std::size_t> (k)] = map;
+        continue;
+      }
+      // ICP onto the data around the candidate's image of the reference region.
+      tree.radiusSearch (map * region_centre, region_radius + 2.0f * context.tolerances.distance, found_k);
+      std::vector<int> target;
+      target.reserve (found_k.size ());
+      for (const auto& match : found_k)
+        target.push_back (static_cast<int> (match.first));
+      std::sort (target.begin (), target.end ());
+      const Eigen::Affine3f fitted = alignCoarseToFine (context, source, subsample (target, kMaxTargetPoints),
+                                                        map, scale, map * seed_centre);
+      aligned[static_cast<std::size_t> (k)] = fitted;
+      const DataFit fit = fitToData (context, source, all, tree, fitted);
+      if (fit.covered >= kMinCovered) {
+        share[static_cast<std::size_t> (k)] = fit.share;
+        residual[static_cast<std::size_t> (k)] = fit.residual;
+      }
+    }
+    std::vector<Eigen::Vector3f> accepted_anchors = anchors;
+    for (std::size_t k = 0; k < full; ++k) {
+      if (share[k] < min_share || residual[k] > max_residual)
+        continue;
+      const Eigen::Affine3f from_urshape = aligned[k] * ref.from_urshape;
+      const Eigen::Vector3f anchor = from_urshape * centre;
+      if (!isNew (anchor, accepted_anchors))
+        continue;
+      // Its seeds: the free points nearest to the images of the reference's seeds.
+      GrowInstance instance;
+      instance.set = static_cast<int> (s);
+      instance.from_urshape = from_urshape;
+      updateInverse (instance);
+      instance.seed_radius = ref.seed_radius;
+      instance.refined = true;
+      instance.given = from_urshape.matrix ().cast<double> ();
+      for (const int seed : ref.seeds) {
+        tree.nearestKSearch (aligned[k] * points[static_cast<std::size_t> (seed)], 1, found);
+        if (!found.empty () && std::sqrt (found.front ().second) <= context.tolerances.distance &&
+            context.labels[found.front ().first] == kUnlabelled)
+          instance.seeds.push_back (static_cast<int> (found.front ().first));
+      }
+      std::sort (instance.seeds.begin (), instance.seeds.end ());
+      instance.seeds.erase (std::unique (instance.seeds.begin (), instance.seeds.end ()), instance.seeds.end ());
+      if (instance.seeds.empty ())
+        continue;
+      accepted_anchors.push_back (anchor);
+      context.sets[s].members.push_back (static_cast<int> (context.instances.size ()));
+      context.instances.push_back (std::move (instance));
+      ++added;
+    }
+  }
+  return added;
+}
+
+} // namespace growing_detail
+} // namespace pcl_symmetry
