@@ -39,6 +39,9 @@ constexpr std::size_t kFullPerMember = 4;
 constexpr double kShareOfMembers = 0.9;
 /** ... with at most this multiple of their median capped residual. */
 constexpr double kResidualOfMembers = 2.0;
+/** A candidate shifted by half the seed scale along the surface must fit at least this many
+  * times worse than in place. */
+constexpr double kDistinct = 2.0;
 /** Holes (occlusion shadows) aside, but a candidate must find data under this share of the
   * reference region. */
 constexpr double kMinCovered = 0.5;
@@ -80,7 +83,8 @@ completeSets (Context& context, const std::vector<std::vector<int>>& region)
     if (members.size () < 2)
       continue;
     const int reference = members.front ();
-    const GrowInstance& ref = context.instances[static_cast<std::size_t> (reference)];
+    // A copy: accepted candidates are appended to context.instances below.
+    const GrowInstance ref = context.instances[static_cast<std::size_t> (reference)];
     const std::vector<int>& ref_region = region[static_cast<std::size_t> (reference)];
     if (ref.seeds.empty () || ref_region.size () < 10)
       continue;
@@ -114,6 +118,14 @@ completeSets (Context& context, const std::vector<std::vector<int>>& region)
       seed_centre += points[static_cast<std::size_t> (seed)];
     seed_centre /= static_cast<float> (ref.seeds.size ());
     const Eigen::Vector3f centre = ref.to_urshape * seed_centre;
+    Eigen::Vector3f seed_normal = Eigen::Vector3f::Zero ();
+    for (const int seed : ref.seeds) {
+      const Eigen::Vector3f n = context.normals[static_cast<std::size_t> (seed)];
+      seed_normal += n.dot (context.normals[static_cast<std::size_t> (ref.seeds.front ())]) < 0.0f ? -n : n;
+    }
+    if (seed_normal.norm () < 1e-6f)
+      seed_normal = Eigen::Vector3f::UnitZ ();
+    seed_normal.normalize ();
     Eigen::Vector3f region_centre = Eigen::Vector3f::Zero ();
     for (const int p : ref_region)
       region_centre += points[static_cast<std::size_t> (p)];
@@ -131,12 +143,17 @@ completeSets (Context& context, const std::vector<std::vector<int>>& region)
       shares.push_back (fit.share);
       residuals.push_back (fit.residual);
     }
-    // Instances closer than half the closest two members are the same instance.
-    float closest = std::numeric_limits<float>::max ();
-    for (std::size_t a = 0; a < anchors.size (); ++a)
-      for (std::size_t b = a + 1; b < anchors.size (); ++b)
-        closest = std::min (closest, (anchors[a] - anchors[b]).norm ());
-    const float apart = 0.5f * std::min (closest, 4.0f * scale);
+    // Instances closer than half the typical distance between a member and its nearest other
+    // member are the same instance (the median: a matched set may hold a near duplicate).
+    std::vector<double> nearest;
+    for (std::size_t a = 0; a < anchors.size (); ++a) {
+      double best = std::numeric_limits<double>::max ();
+      for (std::size_t b = 0; b < anchors.size (); ++b)
+        if (a != b)
+          best = std::min (best, static_cast<double> ((anchors[a] - anchors[b]).norm ()));
+      nearest.push_back (best);
+    }
+    const float apart = 0.5f * std::min (static_cast<float> (median (nearest)), 4.0f * scale);
     const double min_share = kShareOfMembers * median (shares);
     // (plus a floor for noise-free data, where two samplings of one surface differ by little
     // more than rounding: a fiftieth of the distance tolerance, squared)
@@ -221,10 +238,23 @@ completeSets (Context& context, const std::vector<std::vector<int>>& region)
                                                         map, scale, map * seed_centre);
       aligned[static_cast<std::size_t> (k)] = fitted;
       const DataFit fit = fitToData (context, source, all, tree, fitted);
-      if (fit.covered >= kMinCovered) {
-        share[static_cast<std::size_t> (k)] = fit.share;
-        residual[static_cast<std::size_t> (k)] = fit.residual;
+      if (fit.covered < kMinCovered)
+        continue;
+      // Distinct: shifted by half the seed scale along the surface, the pattern fits clearly
+      // worse (on a plain wall, which fits anywhere, it does not).
+      const Eigen::Vector3f normal = (fitted.linear () * seed_normal).normalized ();
+      const Eigen::Vector3f t1 = normal.unitOrthogonal ();
+      const Eigen::Vector3f t2 = normal.cross (t1);
+      double shifted = std::numeric_limits<double>::max ();
+      const Eigen::Vector3f steps[] = {t1, -t1, t2, -t2};
+      for (const Eigen::Vector3f& step : steps) {
+        const Eigen::Affine3f moved = Eigen::Translation3f (0.5f * scale * step) * fitted;
+        shifted = std::min (shifted, fitToData (context, source, all, tree, moved).residual);
       }
+      if (shifted < kDistinct * fit.residual + floor)
+        continue;
+      share[static_cast<std::size_t> (k)] = fit.share;
+      residual[static_cast<std::size_t> (k)] = fit.residual;
     }
     std::vector<Eigen::Vector3f> accepted_anchors = anchors;
     for (std::size_t k = 0; k < full; ++k) {
