@@ -583,5 +583,16 @@ median (std::vector<float> values)
   return *mid;
 }
 
+std::vector<std::string>
+splitCommas (const std::string& text)
+{
+  std::vector<std::string> parts;
+  std::stringstream in (text);
+  for (std::string part; std::getline (in, part, ',');)
+    if (!part.empty ())
+      parts.push_back (part);
+  return parts;
+}
+
 } // namespace bench
 } // namespace pcl_symmetry

@@ -57,6 +57,10 @@ struct ScanFile
 std::vector<ScanFile>
 realScanFiles ();
 
+/** The non-empty parts of a comma-separated command-line list ("a,b,,c" -> a, b, c). */
+std::vector<std::string>
+splitCommas (const std::string& text);
+
 /** \return the median distance (metres) from a point to its nearest neighbour, over
   * \a samples points drawn with \a seed (all points when the cloud is smaller). */
 double

@@ -31,13 +31,14 @@
 #include <fstream>
 #include <iostream>
 #include <limits>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
 
 namespace {
+
+using pcl_symmetry::bench::splitCommas;
 
 using namespace pcl_symmetry::bench;
 using Clock = std::chrono::steady_clock;
@@ -66,17 +67,6 @@ struct Options
   std::uint32_t seed = 1;
   int repetitions = 1;
 };
-
-std::vector<std::string>
-splitCommas (const std::string& text)
-{
-  std::vector<std::string> parts;
-  std::stringstream in (text);
-  for (std::string part; std::getline (in, part, ',');)
-    if (!part.empty ())
-      parts.push_back (part);
-  return parts;
-}
 
 Options
 parse (int argc, char** argv)

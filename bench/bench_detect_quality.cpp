@@ -42,13 +42,14 @@
 #include <limits>
 #include <map>
 #include <set>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
 
 namespace {
+
+using pcl_symmetry::bench::splitCommas;
 
 using namespace pcl_symmetry::bench;
 using Clock = std::chrono::steady_clock;
@@ -95,17 +96,6 @@ struct Options
   pcl_symmetry::DetectionParameters parameters;
   std::string config;
 };
-
-std::vector<std::string>
-splitCommas (const std::string& text)
-{
-  std::vector<std::string> parts;
-  std::stringstream in (text);
-  for (std::string part; std::getline (in, part, ',');)
-    if (!part.empty ())
-      parts.push_back (part);
-  return parts;
-}
 
 Options
 parse (int argc, char** argv)

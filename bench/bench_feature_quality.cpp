@@ -15,7 +15,6 @@
 #include <fstream>
 #include <functional>
 #include <iostream>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -25,6 +24,8 @@
 #endif
 
 namespace {
+
+using pcl_symmetry::bench::splitCommas;
 
 using namespace pcl_symmetry::bench;
 
@@ -65,18 +66,6 @@ struct Options
   RadiusRule radius_rule = RadiusRule::keypoint_scale;
   bool memory = false;
 };
-
-std::vector<std::string>
-splitCommas (const std::string& s)
-{
-  std::vector<std::string> out;
-  std::stringstream in (s);
-  std::string item;
-  while (std::getline (in, item, ','))
-    if (!item.empty ())
-      out.push_back (item);
-  return out;
-}
 
 Options
 parse (int argc, char** argv)

@@ -6,6 +6,8 @@
   * the figure to watch when changing keypoints or descriptors (issues #3, #5). Definitions:
   * bench/README.md, "Features across instances". */
 
+#include "bench_common.h"
+
 #include <pcl_symmetry/detection/symmetry_detector.h>
 #include <pcl_symmetry/generation/generate_scene.h>
 #include <pcl_symmetry/graph/feature_graph.h>
@@ -21,12 +23,13 @@
 #include <exception>
 #include <iostream>
 #include <limits>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace {
+
+using pcl_symmetry::bench::splitCommas;
 
 const char* const kUsage = R"(bench_instance_features: keypoints and descriptors across the true
 instances of generated scenes (SymmetryDetector with default or --config parameters).
@@ -47,17 +50,6 @@ struct Options
   pcl_symmetry::DetectionParameters parameters;
   std::string config;
 };
-
-std::vector<std::string>
-splitCommas (const std::string& text)
-{
-  std::vector<std::string> parts;
-  std::stringstream in (text);
-  for (std::string part; std::getline (in, part, ',');)
-    if (!part.empty ())
-      parts.push_back (part);
-  return parts;
-}
 
 Options
 parse (int argc, char** argv)

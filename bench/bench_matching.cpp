@@ -19,6 +19,8 @@
   *                  [--threads 2] [--seed 1]
   */
 
+#include "bench_common.h"
+
 #include <pcl_symmetry/features/ring_curvature_histogram.h>
 #include <pcl_symmetry/features/slippage_keypoint.h>
 #include <pcl_symmetry/generation/generate_scene.h>
@@ -36,11 +38,12 @@
 #include <iostream>
 #include <map>
 #include <random>
-#include <sstream>
 #include <string>
 #include <vector>
 
 namespace {
+
+using pcl_symmetry::bench::splitCommas;
 
 using Clock = std::chrono::steady_clock;
 using Descriptor = pcl_symmetry::RingCurvatureHistogram<pcl::PointXYZ, pcl::Normal>::PointCloudOut::PointType;
@@ -49,17 +52,6 @@ double
 millisecondsSince (Clock::time_point start)
 {
   return std::chrono::duration<double, std::milli> (Clock::now () - start).count ();
-}
-
-std::vector<std::string>
-split (const std::string& text)
-{
-  std::vector<std::string> parts;
-  std::stringstream stream (text);
-  for (std::string part; std::getline (stream, part, ',');)
-    if (!part.empty ())
-      parts.push_back (part);
-  return parts;
 }
 
 /** One scene's keypoints with descriptors and per keypoint its truth: generator instance id
@@ -306,10 +298,10 @@ main (int argc, char** argv)
       return argv[++i];
     };
     if (arg == "--kinds")
-      kinds = split (value ());
+      kinds = splitCommas (value ());
     else if (arg == "--keypoints") {
       counts.clear ();
-      for (const std::string& c : split (value ()))
+      for (const std::string& c : splitCommas (value ()))
         counts.push_back (static_cast<std::size_t> (std::stoul (c)));
     }
     else if (arg == "--variants")
