@@ -87,20 +87,31 @@ struct Grown
   std::vector<pcl::PointIndices> regions;
 };
 
+/** Grow \a seeds on \a scene with \a parameters (the scene's normals unless \a with_normals
+  * is false). */
 Grown
-grow (const Scene& scene, const SymmetrySet& seeds, GrowingMethod method, bool with_normals = true)
+growWithParameters (const Scene& scene, const SymmetrySet& seeds,
+                    const pcl_symmetry::RegionGrowingParameters& parameters, bool with_normals = true)
 {
   SymmetricRegionGrowing<pcl::PointXYZ, pcl::Normal> growing;
   growing.setInputCloud (scene.cloud);
   if (with_normals)
     growing.setInputNormals (scene.normals);
   growing.setSymmetry (seeds);
-  growing.setMethod (method);
+  growing.setParameters (parameters);
   Grown out;
   growing.extract (out.regions);
   out.result = growing.getResult ();
   out.statistics = growing.getStatistics ();
   return out;
+}
+
+Grown
+grow (const Scene& scene, const SymmetrySet& seeds, GrowingMethod method, bool with_normals = true)
+{
+  pcl_symmetry::RegionGrowingParameters parameters;
+  parameters.method = method;
+  return growWithParameters (scene, seeds, parameters, with_normals);
 }
 
 pcl_symmetry::EvaluationResult
@@ -537,20 +548,11 @@ namespace {
 Grown
 growWith (const Scene& scene, const SymmetrySet& seeds, bool align_seeds, bool refine_transforms)
 {
-  SymmetricRegionGrowing<pcl::PointXYZ, pcl::Normal> growing;
-  growing.setInputCloud (scene.cloud);
-  growing.setInputNormals (scene.normals);
-  growing.setSymmetry (seeds);
-  pcl_symmetry::RegionGrowingParameters parameters = growing.getParameters ();
+  pcl_symmetry::RegionGrowingParameters parameters;
   parameters.method = GrowingMethod::point_wise;
   parameters.align_seeds = align_seeds;
   parameters.refine_transforms = refine_transforms;
-  growing.setParameters (parameters);
-  Grown out;
-  growing.extract (out.regions);
-  out.result = growing.getResult ();
-  out.statistics = growing.getStatistics ();
-  return out;
+  return growWithParameters (scene, seeds, parameters);
 }
 
 /** The reflection across the vertical plane (normal to z) through \a a and \a b. */
@@ -677,18 +679,12 @@ TEST (SymmetricRegionGrowing, SetCompletionFindsTheInstanceTheMatchingMissed)
   EXPECT_LT (error, 0.2 * kPieceSpacing);
 
   // Without the completion the fourth stays unfound.
-  SymmetricRegionGrowing<pcl::PointXYZ, pcl::Normal> growing;
-  growing.setInputCloud (scene.cloud);
-  growing.setInputNormals (scene.normals);
-  growing.setSymmetry (seeds);
-  pcl_symmetry::RegionGrowingParameters parameters = growing.getParameters ();
+  pcl_symmetry::RegionGrowingParameters parameters;
   parameters.complete_sets = false;
-  growing.setParameters (parameters);
-  std::vector<pcl::PointIndices> regions;
-  growing.extract (regions);
-  ASSERT_EQ (growing.getResult ().instance_sets.size (), 1u);
-  EXPECT_EQ (growing.getResult ().instance_sets.front ().instances.size (), 3u);
-  EXPECT_EQ (growing.getStatistics ().completed_instances, 0u);
+  const Grown without = growWithParameters (scene, seeds, parameters);
+  ASSERT_EQ (without.result.instance_sets.size (), 1u);
+  EXPECT_EQ (without.result.instance_sets.front ().instances.size (), 3u);
+  EXPECT_EQ (without.statistics.completed_instances, 0u);
 }
 
 TEST (SymmetricRegionGrowing, BadInputGivesEmptyRegions)
