@@ -31,6 +31,8 @@ constexpr std::size_t kQuickPoints = 200;
 constexpr std::size_t kMaxTargetPoints = 20000;
 /** The scored part of the reference region: within this many seed scales of its seeds. */
 constexpr float kSourceScales = 3.0f;
+/** Members whose transforms are composed. */
+constexpr std::size_t kComposedMembers = 24;
 /** Reference seeds that probe whether a candidate lands on free data. */
 constexpr std::size_t kProbeSeeds = 8;
 /** Candidates aligned and scored in full per set, per member. */
@@ -178,16 +180,21 @@ completeSets (Context& context, const std::vector<std::vector<int>>& region)
       return 2 * free >= probe_seeds.size ();
     };
 
-    // Compositions T_a T_b^-1 T_c that land on free data.
+    // Compositions T_a T_b^-1 T_c that land on free data (of at most kComposedMembers members,
+    // spread over the set, so that a large set costs no more than n^3 of a small one).
+    std::vector<int> composed;
+    const std::size_t stride = (members.size () + kComposedMembers - 1) / kComposedMembers;
+    for (std::size_t m = 0; m < members.size (); m += stride)
+      composed.push_back (members[m]);
     std::vector<Candidate> candidates;
     std::vector<Eigen::Vector3f> proposed = anchors;
-    for (const int a : members)
-      for (const int b : members) {
+    for (const int a : composed)
+      for (const int b : composed) {
         if (a == b)
           continue;
         const Eigen::Affine3f step = context.instances[static_cast<std::size_t> (a)].from_urshape *
                                      context.instances[static_cast<std::size_t> (b)].to_urshape;
-        for (const int c : members) {
+        for (const int c : composed) {
           Candidate candidate;
           candidate.from_urshape = step * context.instances[static_cast<std::size_t> (c)].from_urshape;
           candidate.anchor = candidate.from_urshape * centre;
