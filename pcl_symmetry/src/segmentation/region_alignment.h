@@ -28,9 +28,9 @@ alignRegion (const Context& context, const std::vector<int>& source, const std::
 
 /** \brief alignRegion () coarse to fine: pairing within half the feature \a scale, then
   * halving down to 2 x the distance tolerance.
-  * \return the aligned map; \a map when ICP had too few pairs or moved \a anchor (the seeds'
-  * centre) by more than half the scale: the matched features are that close already, and a
-  * repeated neighbour is not. */
+  * \return the aligned map; \a map when ICP had too few pairs or moved the image of \a anchor
+  * (the seeds' centre, in the frame of \a source, before \a map) by more than half the scale:
+  * the matched features are that close already, and a repeated neighbour is not. */
 Eigen::Affine3f
 alignCoarseToFine (const Context& context, const std::vector<int>& source, const std::vector<int>& target,
                    const Eigen::Affine3f& map, float scale, const Eigen::Vector3f& anchor);

@@ -242,7 +242,7 @@ completeSets (Context& context, const std::vector<std::vector<int>>& region)
         target.push_back (static_cast<int> (match.first));
       std::sort (target.begin (), target.end ());
       const Eigen::Affine3f fitted = alignCoarseToFine (context, source, subsample (target, kMaxTargetPoints),
-                                                        map, scale, map * seed_centre);
+                                                        map, scale, seed_centre);
       aligned[static_cast<std::size_t> (k)] = fitted;
       const DataFit fit = fitToData (context, source, all, tree, fitted);
       if (fit.covered < kMinCovered)

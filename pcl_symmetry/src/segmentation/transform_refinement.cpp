@@ -164,7 +164,7 @@ preferProperMotions (Context& context, const std::vector<std::vector<int>>& regi
       if (best_quick < 0.0)
         continue;
       const Eigen::Affine3f map = alignCoarseToFine (context, subsample (source, kMaxSourcePoints), target,
-                                                     best_map, scale, best_map * seed_centre);
+                                                     best_map, scale, seed_centre);
       const double share = inlierShare (context, source, target, tree, map);
       const double residual = cappedResidual (context, source, target, tree, map);
       if (share >= kProperShare * current && share > 0.0 && residual <= kProperResidual * current_residual) {
