@@ -27,6 +27,21 @@ subsample (const std::vector<int>& region, std::size_t max_points)
   return out;
 }
 
+std::vector<int>
+neighbourhood (const Context& context, const std::vector<int>& seeds, float radius)
+{
+  std::vector<int> out;
+  std::vector<PointKdTree::Match> found;
+  for (const int s : seeds) {
+    context.tree ().radiusSearch ((*context.points)[static_cast<std::size_t> (s)], radius, found);
+    for (const auto& match : found)
+      out.push_back (static_cast<int> (match.first));
+  }
+  std::sort (out.begin (), out.end ());
+  out.erase (std::unique (out.begin (), out.end ()), out.end ());
+  return out;
+}
+
 Eigen::Affine3f
 alignRegion (const Context& context, const std::vector<int>& source, const std::vector<int>& target,
              const Eigen::Affine3f& map, float max_distance, bool& ok)

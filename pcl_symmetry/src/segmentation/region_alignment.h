@@ -17,6 +17,10 @@ namespace growing_detail {
 std::vector<int>
 subsample (const std::vector<int>& region, std::size_t max_points);
 
+/** The points (indices into context.points) within \a radius of any of \a seeds, ascending. */
+std::vector<int>
+neighbourhood (const Context& context, const std::vector<int>& seeds, float radius);
+
 /** \brief Point-to-plane ICP of \a source (indices into context.points, mapped by \a map) onto
   * \a target, pairing a source point with its nearest target point within \a max_distance.
   * Damped (Levenberg), so directions the geometry does not constrain stay put.

@@ -43,22 +43,6 @@ constexpr float kTargetMargin = 1.5f;
 /** An alternative motion must bring the residual down to this share of the transform's. */
 constexpr double kClearlyBetter = 0.5;
 
-/** The points within \a radius of any of \a seeds, ascending. */
-std::vector<int>
-neighbourhood (const Context& context, const std::vector<int>& seeds, float radius)
-{
-  std::vector<int> out;
-  std::vector<PointKdTree::Match> found;
-  for (const int s : seeds) {
-    context.tree ().radiusSearch ((*context.points)[static_cast<std::size_t> (s)], radius, found);
-    for (const auto& match : found)
-      out.push_back (static_cast<int> (match.first));
-  }
-  std::sort (out.begin (), out.end ());
-  out.erase (std::unique (out.begin (), out.end ()), out.end ());
-  return out;
-}
-
 /** The motions of the reference onto itself that \a seeds cannot rule out, beside the
   * identity, when the seeds lie on a line (within the distance tolerance): with n the seeds'
   * mean normal across the line, the reflection in the plane of the line and n, the half turn

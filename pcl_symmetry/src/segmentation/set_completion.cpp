@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <numeric>
 #include <vector>
@@ -94,22 +95,13 @@ completeSets (Context& context, const std::vector<std::vector<int>>& region)
                                                : kDefaultScaleSpacings * static_cast<float> (context.statistics.spacing);
     // Scored on the region near the seeds, where the pattern is distinctive (a glyph's region
     // reaches far over the flat wall around it, which fits anywhere).
+    // (both ascending)
+    const std::vector<int> around = neighbourhood (context, ref.seeds, kSourceScales * scale);
     std::vector<int> near_seeds;
-    {
-      std::vector<char> in_region (points.size (), 0);
-      for (const int p : ref_region)
-        in_region[static_cast<std::size_t> (p)] = 1;
-      std::vector<int> around;
-      for (const int seed : ref.seeds) {
-        tree.radiusSearch (points[static_cast<std::size_t> (seed)], kSourceScales * scale, found);
-        for (const auto& match : found)
-          if (in_region[match.first])
-            around.push_back (static_cast<int> (match.first));
-      }
-      std::sort (around.begin (), around.end ());
-      around.erase (std::unique (around.begin (), around.end ()), around.end ());
-      near_seeds = around.size () >= 10 ? around : ref_region;
-    }
+    std::set_intersection (ref_region.begin (), ref_region.end (), around.begin (), around.end (),
+                           std::back_inserter (near_seeds));
+    if (near_seeds.size () < 10)
+      near_seeds = ref_region;
     const std::vector<int> source = subsample (near_seeds, kScoringPoints);
     const std::vector<int> quick = subsample (source, kQuickPoints);
 
