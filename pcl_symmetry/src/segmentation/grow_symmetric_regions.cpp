@@ -103,17 +103,6 @@ seedRadius (const Instance& instance, const std::vector<float>& feature_scales)
   return radius;
 }
 
-/** Each instance's points (indices into context.points), ascending. */
-std::vector<std::vector<int>>
-regionsOf (const Context& context)
-{
-  std::vector<std::vector<int>> out (context.instances.size ());
-  for (std::size_t p = 0; p < context.labels.size (); ++p)
-    if (context.labels[p] != kUnlabelled)
-      out[static_cast<std::size_t> (context.labels[p])].push_back (static_cast<int> (p));
-  return out;
-}
-
 bool
 grow (Context& context, const GrowingProgress& progress, double from, double to)
 {
@@ -244,7 +233,7 @@ growSymmetricRegions (const GrowingInput& input, const SymmetrySet& seeds,
     if (ok && parameters.refine_transforms)
       growing_detail::refineTransforms (context);
     if (ok && parameters.complete_sets)
-      context.statistics.completed_instances = growing_detail::completeSets (context, regionsOf (context));
+      context.statistics.completed_instances = growing_detail::completeSets (context, growing_detail::regionsOf (context));
     if (ok && (dropped || parameters.refine_transforms || context.statistics.completed_instances > 0))
       grow (context, progress, 0.5, 0.9);  // a cancelled growing keeps what it has
   }
@@ -264,7 +253,7 @@ growSymmetricRegions (const GrowingInput& input, const SymmetrySet& seeds,
   }
 
   // Gather: per instance its cloud indices (ascending) and residuals.
-  const std::vector<std::vector<int>> regions = regionsOf (context);
+  const std::vector<std::vector<int>> regions = growing_detail::regionsOf (context);
   SymmetrySet& result = output.symmetry;
   for (auto& set : result.instance_sets)
     for (auto& instance : set.instances) {

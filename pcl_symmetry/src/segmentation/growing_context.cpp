@@ -35,6 +35,16 @@ fitPlane (const std::vector<Eigen::Vector3f>& points,
 
 } // namespace
 
+std::vector<std::vector<int>>
+regionsOf (const Context& context)
+{
+  std::vector<std::vector<int>> out (context.instances.size ());
+  for (std::size_t p = 0; p < context.labels.size (); ++p)
+    if (context.labels[p] != kUnlabelled)
+      out[static_cast<std::size_t> (context.labels[p])].push_back (static_cast<int> (p));
+  return out;
+}
+
 void
 updateInverse (GrowInstance& instance)
 {

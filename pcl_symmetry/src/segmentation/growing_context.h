@@ -94,6 +94,10 @@ struct Context
   }
 };
 
+/** Each instance's points (indices into context.points, from context.labels), ascending. */
+std::vector<std::vector<int>>
+regionsOf (const Context& context);
+
 /** Update to_urshape from from_urshape (after a refinement). */
 void
 updateInverse (GrowInstance& instance);

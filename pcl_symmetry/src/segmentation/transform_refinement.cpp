@@ -26,17 +26,6 @@ namespace {
 constexpr std::size_t kMaxSourcePoints = 4000;
 constexpr std::size_t kMaxTargetPoints = 20000;
 
-/** Each instance's points (indices into context.points), ascending. */
-std::vector<std::vector<int>>
-regions (const Context& context)
-{
-  std::vector<std::vector<int>> out (context.instances.size ());
-  for (std::size_t p = 0; p < context.labels.size (); ++p)
-    if (context.labels[p] != kUnlabelled)
-      out[static_cast<std::size_t> (context.labels[p])].push_back (static_cast<int> (p));
-  return out;
-}
-
 /** The points of the cloud within the bounding sphere of \a region, grown by twice the distance
   * tolerance, ascending. */
 std::vector<int>
@@ -188,7 +177,7 @@ preferProperMotions (Context& context, const std::vector<std::vector<int>>& regi
 void
 refineTransforms (Context& context)
 {
-  const std::vector<std::vector<int>> region = regions (context);
+  const std::vector<std::vector<int>> region = regionsOf (context);
   const std::size_t min_points = std::max<std::size_t> (context.parameters.refine_min_points, 10);
   std::vector<std::pair<int, int>> jobs;  // (reference, instance)
   for (const GrowSet& set : context.sets) {
