@@ -1,19 +1,22 @@
 /** \file bench_reconstruction.cpp  Issue #6 benchmark: SymmetricReconstruction (thesis ch. 2.9.2)
   * measured against ground truth, with its time.
   *
-  * Generated facades (250k and 1M points, the true symmetry set): the true surface is the same
-  * facade generated with 4 x the points, without range noise, tree and car, its instances
-  * merged in the urshape frame (so that a window's true surface includes the parts only other
-  * windows see). For every point the distance to the true surface is the distance to the
-  * nearest of the 8 nearest true samples' tangent discs (radius 1.5 x the sample's distance to
-  * its 4th neighbour), measured in the urshape frame. Printed:
+  * Generated facades (250k and 1M points, the true symmetry set): the true surface of a set is
+  * the generator's own geometry (facadeSurfaces) of the set's reference instance, and a
+  * point's distance to it is exact (RayCaster::closest), measured in the urshape frame: every
+  * instance has the whole element, the parts only other windows see included. (A sampled
+  * surface, the facade scanned with 4 x the points, missed the shop windows' horizontal faces
+  * that the scanner sees at a grazing elevation of 0.5 .. 7 degrees: one scan line or two per
+  * face, so the noise-free scan was up to 5.7 cm from it.) Printed:
+  *  - sanity: the noise-free scan's instance points' distance to the true surface (~0);
   *  - denoise: RMS distance of the instance points, input and output, and the goal
   *    ratio >= sqrt (N) / 2 (N = instances of the set); also for pcl::MovingLeastSquares
   *    (order 2, same radius) on the same merged points, and for a plane instead of the
   *    quadratic;
-  *  - fill: the true instance surface hidden by the occluders (true samples of an instance with
-  *    no input point of that instance within 2 s0) and the share of it that gets an output
-  *    point within 2 s0; the new points' distance to the true surface against 3 x the noise;
+  *  - fill: the true instance surface hidden by the occluders (samples of the facade scanned
+  *    with 4 x the points, without noise, tree and car, with no input point of that instance
+  *    within 2 s0) and the share of it that gets an output point within 2 s0; the new points'
+  *    distance to the true surface against 3 x the noise, and where the far ones are;
   *  - superres: median spacing of the top-floor windows before and after, against the
   *    best-sampled instance's input spacing.
   * Real scans (NUIST facades, CGAL building; the detector's symmetry set): instances, density
@@ -34,7 +37,7 @@
 #include <pcl_symmetry/features/point_spacing.h>
 #include <pcl_symmetry/filters/symmetric_reconstruction.h>
 #include <pcl_symmetry/generation/facade_generator.h>
-#include <pcl_symmetry/generation/generate_scene.h>
+#include <pcl_symmetry/generation/ray_caster.h>
 #include <pcl_symmetry/io/scan.h>
 #include <pcl_symmetry/io/scan_io.h>
 
@@ -52,8 +55,10 @@
 #include <filesystem>
 #include <map>
 #include <numeric>
+#include <set>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace {
@@ -74,29 +79,29 @@ toUrshape (const pcl_symmetry::Instance& instance, const Eigen::Vector3f& p)
   return a.inverse () * (p.cast<double> () - instance.transform.topRightCorner<3, 1> ());
 }
 
-/** The true surface of one instance set, in its urshape frame. */
+/** The true surface of one instance set, in its urshape frame: the generator's surfaces of
+  * the set's reference instance (the urshape frame is the reference's placement). */
 struct TrueSurface
 {
-  pcl_symmetry::PointKdTree tree;
-  std::vector<Eigen::Vector3f> normals;
-  /** Per sample: 1.5 x the distance to its 4th nearest neighbour (the local spacing). */
-  std::vector<float> disc_radius;
+  const pcl_symmetry::RayCaster* surfaces = nullptr;
+  /** The reference instance's id, its surfaces' label. */
+  int label = 0;
 
+  /** \return the exact distance from \a u (urshape frame) to the surface. */
   double
   distance (const Eigen::Vector3d& u) const
   {
-    std::vector<pcl_symmetry::PointKdTree::Match> found;
-    tree.nearestKSearch (u.cast<float> (), 8, found);
-    double best = 1e30;
-    for (const auto& match : found) {
-      const Eigen::Vector3d d = u - tree.points ()[match.first].cast<double> ();
-      const Eigen::Vector3d n = normals[match.first].cast<double> ();
-      const double normal_part = n.dot (d);
-      const double tangential = (d - normal_part * n).norm ();
-      const double outside = std::max (0.0, tangential - disc_radius[match.first]);
-      best = std::min (best, std::sqrt (normal_part * normal_part + outside * outside));
-    }
-    return best;
+    pcl_symmetry::RayCaster::Closest nearest;
+    return surfaces->closest (u, nearest, label) ? nearest.distance : 1e30;
+  }
+
+  /** \return the nearest surface point to \a u, in the urshape frame. */
+  Eigen::Vector3d
+  nearestPoint (const Eigen::Vector3d& u) const
+  {
+    pcl_symmetry::RayCaster::Closest nearest;
+    surfaces->closest (u, nearest, label);
+    return nearest.point;
   }
 };
 
@@ -240,39 +245,29 @@ generatedScene (std::size_t num_points, bool variants)
 {
   std::printf ("\n## facade, %zu points requested, true symmetry set\n\n", num_points);
   auto start = Clock::now ();
-  pcl_symmetry::GenerateOptions options;
-  options.num_points = num_points;
-  const pcl_symmetry::GeneratedScene scene = pcl_symmetry::generateScene ("facade", options);
-  pcl_symmetry::FacadeParameters clean_parameters;
+  pcl_symmetry::FacadeParameters parameters; // the defaults of generateScene ("facade")
+  parameters.num_points = num_points;
+  const pcl_symmetry::GeneratedScene scene = pcl_symmetry::generateFacade (parameters);
+  // The true surface; the same scan without noise (its check); the facade scanned with 4 x
+  // the points, without noise and occluders (the samples of the hidden surface).
+  const pcl_symmetry::RayCaster surfaces = pcl_symmetry::facadeSurfaces (parameters);
+  pcl_symmetry::FacadeParameters noise_free_parameters = parameters;
+  noise_free_parameters.range_noise = 0.0;
+  const pcl_symmetry::GeneratedScene noise_free = pcl_symmetry::generateFacade (noise_free_parameters);
+  pcl_symmetry::FacadeParameters clean_parameters = noise_free_parameters;
   clean_parameters.num_points = 4 * num_points;
-  clean_parameters.range_noise = 0.0;
   clean_parameters.tree = false;
   clean_parameters.car = false;
   const pcl_symmetry::GeneratedScene clean = pcl_symmetry::generateFacade (clean_parameters);
-  const double noise_sigma = 0.003; // FacadeParameters::range_noise default
+  const double noise_sigma = parameters.range_noise;
   Cloud::Ptr cloud (new Cloud);
   pcl::copyPointCloud (*scene.cloud, *cloud);
   const pcl_symmetry::SymmetrySet& symmetry = scene.truth;
 
   std::vector<TrueSurface> truth (symmetry.instance_sets.size ());
   for (std::size_t s = 0; s < symmetry.instance_sets.size (); ++s) {
-    std::vector<Eigen::Vector3f> points;
-    for (const auto& instance : clean.truth.instance_sets[s].instances) {
-      const Eigen::Matrix3d a = instance.transform.topLeftCorner<3, 3> ();
-      for (int i : instance.point_indices) {
-        const pcl::PointNormal& p = (*clean.cloud)[static_cast<std::size_t> (i)];
-        points.push_back (toUrshape (instance, p.getVector3fMap ()).cast<float> ());
-        truth[s].normals.push_back (
-            (a.transpose () * p.getNormalVector3fMap ().cast<double> ()).normalized ().cast<float> ());
-      }
-    }
-    truth[s].tree = pcl_symmetry::PointKdTree (points);
-    truth[s].disc_radius.resize (points.size ());
-    std::vector<pcl_symmetry::PointKdTree::Match> near;
-    for (std::size_t i = 0; i < points.size (); ++i) {
-      truth[s].tree.nearestKSearch (points[i], 5, near);
-      truth[s].disc_radius[i] = 1.5f * std::sqrt (near.back ().second);
-    }
+    truth[s].surfaces = &surfaces;
+    truth[s].label = symmetry.instance_sets[s].instances.front ().id;
   }
   std::printf ("scan: %zu points, %zu sets (", cloud->size (), symmetry.instance_sets.size ());
   for (const auto& set : symmetry.instance_sets)
@@ -297,6 +292,14 @@ generatedScene (std::size_t num_points, bool variants)
     std::printf (" %.4f", noise);
   std::printf (" m (true range noise %.4f)\n\n", noise_sigma);
   std::printf ("| step | result | goal | check | time |\n|---|---|---|---|---|\n");
+  // Sanity: the noise-free scan is on the true surface (up to float rounding).
+  Stats noise_free_distances = surfaceDistances (*noise_free.cloud, noise_free.truth, truth, nullptr, -1);
+  constexpr double kOnSurface = 1e-5;
+  std::printf ("| sanity: noise-free scan's instance points to the true surface | %zu points: RMS "
+               "%.1e, max %.1e m | max <= %.0e m (float rounding) | %s | |\n",
+               noise_free_distances.values.size (), noise_free_distances.rms (),
+               noise_free_distances.quantile (1.0), kOnSurface,
+               noise_free_distances.quantile (1.0) <= kOnSurface ? "PASS" : "MISS");
   std::printf ("| denoise, quadratic (ours) | RMS to true surface %.5f -> %.5f m, %.2fx better, "
                "%zu outliers dropped | >= %.2fx (sqrt(%zu)/2) | %s | %.0f ms |\n",
                input_rms, output_rms, input_rms / output_rms, denoised.num_outliers, goal,
@@ -390,6 +393,38 @@ generatedScene (std::size_t num_points, bool variants)
                fresh.quantile (1.0),
                100.0 * fresh.fractionBelow (3.0 * noise_sigma), 3.0 * noise_sigma,
                fresh.quantile (1.0) <= 3.0 * noise_sigma ? "PASS" : "MISS");
+  // The far new points: how many, from how many urshape locations (the fill adds one point to
+  // every instance that misses it), and the farthest locations' nearest true surface points.
+  for (std::size_t s = 0; s < filled.symmetry.instance_sets.size (); ++s) {
+    std::size_t far = 0;
+    std::set<std::tuple<long, long, long>> locations; // 1 mm cells
+    std::vector<std::pair<double, Eigen::Vector3d>> farthest;
+    for (const auto& instance : filled.symmetry.instance_sets[s].instances)
+      for (int i : instance.point_indices) {
+        if (!filled.is_new[static_cast<std::size_t> (i)])
+          continue;
+        const Eigen::Vector3d u =
+            toUrshape (instance, (*filled.cloud)[static_cast<std::size_t> (i)].getVector3fMap ());
+        const double d = truth[s].distance (u);
+        if (d <= 3.0 * noise_sigma)
+          continue;
+        ++far;
+        const auto cell = std::make_tuple (std::lround (1e3 * u.x ()), std::lround (1e3 * u.y ()),
+                                           std::lround (1e3 * u.z ()));
+        if (locations.insert (cell).second)
+          farthest.emplace_back (d, truth[s].nearestPoint (u));
+      }
+    std::sort (farthest.begin (), farthest.end (),
+               [] (const auto& a, const auto& b) { return a.first > b.first; });
+    std::printf ("| fill, set %s: new points beyond 3 x noise | %zu, at %zu urshape locations",
+                 symmetry.instance_sets[s].name.c_str (), far, locations.size ());
+    for (std::size_t k = 0; k < std::min<std::size_t> (farthest.size (), 5); ++k)
+      std::printf ("%s %.4f m from (%.3f %.3f %.3f)",
+                   k == 0 ? "; nearest true surface points (on the reference window, m):" : ",",
+                   farthest[k].first, farthest[k].second.x (), farthest[k].second.y (),
+                   farthest[k].second.z ());
+    std::printf (" | | | |\n");
+  }
 
   // Superres: the top-floor windows' spacing against the best-sampled instance's.
   const auto dense = run (cloud, symmetry, pcl_symmetry::ReconstructionMode::superres, ms);

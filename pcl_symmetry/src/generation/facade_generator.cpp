@@ -352,21 +352,19 @@ FacadeParameters::validate () const
     fail ("car_distance", "must be in [1.2, scanner_distance - 1.5] m, got " + text (car_distance));
 }
 
-GeneratedScene
-generateFacade (const FacadeParameters& p)
+namespace {
+
+/** The scene generateFacade() scans: every surface, built, labelled with its instance id (0:
+  * no instance); appends the sets "window_a" and "window_b" (ids and transforms, no points)
+  * to \a sets. \a p must be valid. */
+RayCaster
+buildFacade (const FacadeParameters& p, std::vector<InstanceSet>& sets)
 {
-  p.validate ();
   const double width = 2.0 * p.side_margin + p.columns * p.bay_width;
   const double height = p.ground_floor_height + p.floors * p.floor_height + p.parapet_height;
   const int door_column = p.columns / 2;
   auto bayCentre = [&] (int column) { return p.side_margin + (column + 0.5) * p.bay_width; };
 
-  GeneratedScene scene;
-  scene.kind = "facade";
-  SymmetrySet& truth = scene.truth;
-  truth.producer = "pcl_symmetry_generate facade";
-
-  // --- The elements and their ground truth -------------------------------------------------
   RayCaster caster;
   std::vector<Rect2> openings;
   std::vector<Rect2> margins;
@@ -482,6 +480,34 @@ generateFacade (const FacadeParameters& p)
                        Eigen::Vector3d (x + wx + 0.32, y + wy + 0.22, 0.64), 0);
   }
   caster.build ();
+  sets.push_back (std::move (set_a));
+  sets.push_back (std::move (set_b));
+  return caster;
+}
+
+} // namespace
+
+RayCaster
+facadeSurfaces (const FacadeParameters& parameters)
+{
+  parameters.validate ();
+  std::vector<InstanceSet> sets;
+  return buildFacade (parameters, sets);
+}
+
+GeneratedScene
+generateFacade (const FacadeParameters& p)
+{
+  p.validate ();
+  const double width = 2.0 * p.side_margin + p.columns * p.bay_width;
+  const double height = p.ground_floor_height + p.floors * p.floor_height + p.parapet_height;
+
+  GeneratedScene scene;
+  scene.kind = "facade";
+  SymmetrySet& truth = scene.truth;
+  truth.producer = "pcl_symmetry_generate facade";
+  // The elements and their ground truth.
+  const RayCaster caster = buildFacade (p, truth.instance_sets);
 
   using Clock = std::chrono::steady_clock;
   auto milliseconds = [] (Clock::time_point since) {
@@ -584,9 +610,6 @@ generateFacade (const FacadeParameters& p)
     std::vector<float> ().swap (line.data);
     std::vector<std::uint32_t> ().swap (line.labels);
   }
-
-  truth.instance_sets.push_back (std::move (set_a));
-  truth.instance_sets.push_back (std::move (set_b));
 
   auto& parameters = truth.parameters;
   parameters["kind"] = std::string ("facade");

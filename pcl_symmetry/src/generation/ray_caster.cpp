@@ -393,4 +393,126 @@ RayCaster::intersect (const Eigen::Vector3d& origin, const Eigen::Vector3d& dire
   return true;
 }
 
+double
+RayCaster::closestOnSurface (const Surface& surface, const Eigen::Vector3d& query,
+                             Eigen::Vector3d& point) const
+{
+  switch (surface.type) {
+  case Type::Rectangle:
+    // The corners agree on the normal axis, so clamping projects onto the plane as well.
+    point = query.cwiseMax (surface.a).cwiseMin (surface.b);
+    break;
+  case Type::Box: {
+    point = query.cwiseMax (surface.a).cwiseMin (surface.b);
+    if (point != query)
+      break; // outside: the clamped point is on the boundary
+    // Inside: the nearest face (first axis, then the min side, on a tie).
+    int face_axis = 0;
+    double face_coordinate = surface.a[0];
+    double best = std::numeric_limits<double>::infinity ();
+    for (int k = 0; k < 3; ++k) {
+      if (query[k] - surface.a[k] < best) {
+        best = query[k] - surface.a[k];
+        face_axis = k;
+        face_coordinate = surface.a[k];
+      }
+      if (surface.b[k] - query[k] < best) {
+        best = surface.b[k] - query[k];
+        face_axis = k;
+        face_coordinate = surface.b[k];
+      }
+    }
+    point[face_axis] = face_coordinate;
+    break;
+  }
+  case Type::Sphere: {
+    const Eigen::Vector3d offset = query - surface.a;
+    const double length = offset.norm ();
+    const Eigen::Vector3d direction = length > 0.0 ? Eigen::Vector3d (offset / length)
+                                                   : Eigen::Vector3d::UnitX ();
+    point = surface.a + surface.radius * direction;
+    break;
+  }
+  case Type::Cylinder: {
+    // In the half-plane (rho, z) through the axis and the query, the surface is two
+    // segments: the side rho = r, 0 <= z <= h and the top cap z = h, 0 <= rho <= r.
+    const Eigen::Vector3d offset = query - surface.a;
+    const double rho = std::hypot (offset.x (), offset.y ());
+    const double height = surface.b.z ();
+    const double side_z = std::clamp (offset.z (), 0.0, height);
+    const double cap_rho = std::min (rho, surface.radius);
+    const double side = (rho - surface.radius) * (rho - surface.radius) +
+                        (offset.z () - side_z) * (offset.z () - side_z);
+    const double cap = (offset.z () - height) * (offset.z () - height) +
+                       (rho - cap_rho) * (rho - cap_rho);
+    const Eigen::Vector2d radial = rho > 0.0 ? Eigen::Vector2d (offset.x () / rho, offset.y () / rho)
+                                             : Eigen::Vector2d::UnitX ();
+    const double point_rho = side <= cap ? surface.radius : cap_rho;
+    const double point_z = side <= cap ? side_z : height;
+    point = surface.a + Eigen::Vector3d (point_rho * radial.x (), point_rho * radial.y (), point_z);
+    break;
+  }
+  }
+  return (point - query).squaredNorm ();
+}
+
+bool
+RayCaster::closest (const Eigen::Vector3d& query, Closest& nearest, int label,
+                    double max_distance) const
+{
+  if (!built_ || nodes_.empty ())
+    return false;
+  double best = max_distance * max_distance; // squared
+  int best_surface = -1;
+  Eigen::Vector3d best_point = Eigen::Vector3d::Zero ();
+
+  int stack[128];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Node& node = nodes_[stack[--top]];
+    // Visit boxes at exactly the best distance too: a tie goes to the lower surface index.
+    if (node.box.squaredExteriorDistance (query) > best)
+      continue;
+    if (node.count > 0) {
+      for (int i = node.first; i < node.first + node.count; ++i) {
+        const int index = order_[i];
+        const Surface& surface = surfaces_[index];
+        if (label != kAnyLabel && surface.label != label)
+          continue;
+        Eigen::Vector3d point;
+        const double d2 = closestOnSurface (surface, query, point);
+        if (d2 < best || (d2 == best && (best_surface < 0 || index < best_surface))) {
+          best = d2;
+          best_surface = index;
+          best_point = point;
+        }
+      }
+      continue;
+    }
+    // Visit the nearer child first (pushed last).
+    const double d_left = nodes_[node.left].box.squaredExteriorDistance (query);
+    const double d_right = nodes_[node.right].box.squaredExteriorDistance (query);
+    if (d_left <= d_right) {
+      if (d_right <= best)
+        stack[top++] = node.right;
+      if (d_left <= best)
+        stack[top++] = node.left;
+    }
+    else {
+      if (d_left <= best)
+        stack[top++] = node.left;
+      if (d_right <= best)
+        stack[top++] = node.right;
+    }
+  }
+  if (best_surface < 0)
+    return false;
+  nearest.distance = std::sqrt (best);
+  nearest.point = best_point;
+  nearest.surface = best_surface;
+  nearest.label = surfaces_[best_surface].label;
+  return true;
+}
+
 } // namespace pcl_symmetry

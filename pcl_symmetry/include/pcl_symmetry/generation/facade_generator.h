@@ -1,6 +1,7 @@
 #pragma once
 
 #include <pcl_symmetry/exports.h>
+#include <pcl_symmetry/generation/ray_caster.h>
 #include <pcl_symmetry/generation/scene.h>
 
 #include <cstddef>
@@ -113,5 +114,28 @@ struct PCL_SYMMETRY_EXPORT FacadeParameters
   * \throws ParameterError for invalid parameters (see FacadeParameters::validate()). */
 PCL_SYMMETRY_EXPORT GeneratedScene
 generateFacade (const FacadeParameters& parameters);
+
+/** \brief The surfaces generateFacade() scans for \a parameters, built (ready for
+  * RayCaster::intersect() and RayCaster::closest()), each labelled with the id of the
+  * ground-truth instance it belongs to (0: wall, street, cornice, door, tree and car).
+  *
+  * This is the exact geometry behind the points, for measuring against: a point that
+  * generateFacade (parameters) returns with instance id k lies on the surfaces labelled k
+  * (within its range noise and float rounding). num_points and range_noise do not change the
+  * surfaces; seed changes the tree's crown only.
+  *
+  * \code
+  * pcl_symmetry::FacadeParameters parameters;
+  * const pcl_symmetry::RayCaster surfaces = pcl_symmetry::facadeSurfaces (parameters);
+  * const pcl_symmetry::GeneratedScene scene = pcl_symmetry::generateFacade (parameters);
+  * const pcl_symmetry::Instance& window = scene.truth.instance_sets[0].instances[0];
+  * pcl_symmetry::RayCaster::Closest nearest;
+  * surfaces.closest ((*scene.cloud)[window.point_indices[0]].getVector3fMap ().cast<double> (),
+  *                   nearest, window.id); // nearest.distance: this point's error
+  * \endcode
+  *
+  * \throws ParameterError for invalid parameters (see FacadeParameters::validate()). */
+PCL_SYMMETRY_EXPORT RayCaster
+facadeSurfaces (const FacadeParameters& parameters);
 
 } // namespace pcl_symmetry

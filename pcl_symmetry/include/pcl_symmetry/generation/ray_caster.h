@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 
 #include <cstddef>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -18,11 +19,14 @@ namespace pcl_symmetry {
   * axis-aligned rectangles (two-sided), axis-aligned solid boxes, spheres and vertical
   * cylinders (side and top cap). Every surface carries an integer label that the hit reports
   * (the facade generator uses the ground-truth instance id). The scene is static: add
-  * surfaces, call build(), then call intersect() from any number of threads.
+  * surfaces, call build(), then call intersect() and closest() from any number of threads.
   *
   * Everything is in double precision and deterministic: the same scene and ray give the same
   * hit on every run and thread. When two surfaces are hit at exactly the same distance, the
   * one added first wins.
+  *
+  * closest() answers the other question a ground truth needs: the exact distance from any
+  * point to the surfaces (all of them, or those of one label), through the same hierarchy.
   *
   * \code
   * pcl_symmetry::RayCaster caster;
@@ -32,6 +36,9 @@ namespace pcl_symmetry {
   * pcl_symmetry::RayCaster::Hit hit;
   * if (caster.intersect (Eigen::Vector3d (8, -10, 1.6), Eigen::Vector3d (0, 1, 0), hit))
   *   std::cout << hit.distance << " " << hit.label << "\n";
+  * pcl_symmetry::RayCaster::Closest nearest;
+  * if (caster.closest (Eigen::Vector3d (8, -0.01, 1.6), nearest)) // 0.01 from the wall
+  *   std::cout << nearest.distance << " " << nearest.point.transpose () << "\n";
   * \endcode
   */
 class PCL_SYMMETRY_EXPORT RayCaster
@@ -52,6 +59,22 @@ public:
     /** The index of the surface that was hit (order of the add* calls). */
     int surface = -1;
   };
+
+  /** The nearest surface point to a query point (closest()). */
+  struct Closest
+  {
+    /** Euclidean distance from the query to the surface (m), >= 0. */
+    double distance = 0.0;
+    /** The nearest point on the surface. */
+    Eigen::Vector3d point = Eigen::Vector3d::Zero ();
+    /** The label of that surface. */
+    int label = 0;
+    /** The index of that surface (order of the add* calls). */
+    int surface = -1;
+  };
+
+  /** The \a label of closest() that accepts every surface. */
+  static constexpr int kAnyLabel = std::numeric_limits<int>::min ();
 
   /** \brief Add the rectangle {p : p[axis] = coordinate, min <= (p[u], p[v]) <= max} where
     * u = (axis + 1) % 3 and v = (axis + 2) % 3 (for axis 1, the plane y = c: u = z, v = x).
@@ -93,6 +116,23 @@ public:
   bool
   intersect (const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, Hit& hit,
              double max_distance = 1e30) const;
+
+  /** \brief The nearest point to \a query on the surfaces, or on those labelled \a label only.
+    *
+    * The surfaces are taken whole, as intersect() sees them from every side: a rectangle, the
+    * six faces of a box (also from inside: a point in a box is as far from it as from its
+    * nearest face), a sphere's shell, a cylinder's side and top cap. Parts that no ray can
+    * reach (a box face against a wall, the back of a frame inside the building) count too.
+    * When two surfaces are exactly as close, the one added first wins.
+    * \param[in] query the point (m)
+    * \param[out] nearest the nearest surface point, its distance, label and surface index
+    * \param[in] label only surfaces of this label (kAnyLabel: all)
+    * \param[in] max_distance search radius (m): farther surfaces are not reported
+    * \return false when no surface (of that label) is within max_distance, or build() was not
+    *         called. */
+  bool
+  closest (const Eigen::Vector3d& query, Closest& nearest, int label = kAnyLabel,
+           double max_distance = 1e30) const;
 
   /** \return the number of surfaces added. */
   std::size_t
@@ -144,6 +184,11 @@ private:
   intersectSurface (const Surface& surface, const Eigen::Vector3d& origin,
                     const Eigen::Vector3d& direction, double t_max, double& t,
                     Eigen::Vector3d& normal) const;
+
+  /** \return the squared distance from \a query to \a surface, its nearest point in \a point. */
+  double
+  closestOnSurface (const Surface& surface, const Eigen::Vector3d& query,
+                    Eigen::Vector3d& point) const;
 
   int
   buildNode (int first, int count, const std::vector<Eigen::Vector3d>& centres);
