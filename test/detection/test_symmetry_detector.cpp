@@ -221,18 +221,46 @@ TEST (SymmetryDetector, BadInput)
     EXPECT_NE (std::string (e.what ()).find ("growing.outlier_share"), std::string::npos) << e.what ();
   }
   bad = DetectionParameters ();
+  bad.matching.weak_min_features = bad.matching.min_features;  // no weaker than the first match
+  try {
+    detector.setParameters (bad);
+    FAIL () << "weak_min_features = min_features must be refused";
+  }
+  catch (const pcl_symmetry::ParameterError& e) {
+    EXPECT_NE (std::string (e.what ()).find ("matching.weak_min_features"), std::string::npos) << e.what ();
+  }
+  bad.matching.weak_min_features = 1;
+  EXPECT_THROW (detector.setParameters (bad), pcl_symmetry::ParameterError);
+  bad.matching.weak_min_features = 0;  // no second match
+  EXPECT_NO_THROW (detector.setParameters (bad));
+  bad.growing.verify_below_seeds = -1;
+  EXPECT_THROW (detector.setParameters (bad), pcl_symmetry::ParameterError);
+  bad = DetectionParameters ();
   bad.threads = 1000;
   EXPECT_THROW (detector.setParameters (bad), pcl_symmetry::ParameterError);
 }
 
 TEST (SymmetryDetector, ReliefIsScoredAgainstTruth)
 {
-  // Known miss (issue #5 note): the slippage keypoints cover too few of the shallow glyphs
-  // (about 2 per glyph) for the matcher; this records the scores and checks the result is a
-  // valid, disjoint symmetry set over the scan.
+  // The glyphs carry about two keypoints each, too few for the first match (4 features per
+  // instance); the second match (matching.weak_min_features 2) finds them, and the growing
+  // keeps those the data around their seeds confirms. The issue's goal is recall and precision
+  // >= 0.9; asserted here is what the defaults reach on this scene (recall 0.82, precision 1.0
+  // at the time of writing), so that a regression shows.
   const Case c = generated ("relief", 200000);
   const DetectionResult r = detect (c);
-  score (c, r, "relief 200k");
+  const auto e = score (c, r, "relief 200k");
   EXPECT_EQ (r.symmetry.validate (c.points.size ()), "");
-  EXPECT_GT (r.keypoints.size (), 0u);
+  EXPECT_GE (e.instance_recall, 0.7);
+  EXPECT_GE (e.precision, 0.9);
+  EXPECT_GE (e.set_purity, 0.9);
+
+  // Without the second match nothing is found.
+  DetectionParameters parameters;
+  parameters.threads = 2;
+  parameters.matching.weak_min_features = 0;
+  SymmetryDetector detector;
+  detector.setParameters (parameters);
+  const DetectionResult strong = detector.detect (c.scan);
+  EXPECT_LT (pcl_symmetry::evaluateSymmetry (c.truth, strong.symmetry, c.points).instance_recall, 0.2);
 }

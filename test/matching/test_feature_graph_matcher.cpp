@@ -444,6 +444,37 @@ TEST_F (FeatureGraphMatcherTest, TranslatedCopies)
   }
 }
 
+TEST_F (FeatureGraphMatcherTest, ExcludedNodesAreLeftAlone)
+{
+  // Four copies; the nodes of copy 3 are excluded (as if an earlier match had taken them): the
+  // set holds the other three, and no instance uses an excluded node.
+  ConstellationOptions options;
+  options.seed = 3;
+  const ConstellationScene scene = buildConstellationScene (translatedCopies (), options);
+  const auto graph = makeGraph (scene, 12);
+  std::vector<int> excluded;
+  for (std::size_t n = 0; n < scene.copy_of.size (); ++n)
+    if (scene.copy_of[n] == 3)
+      excluded.push_back (static_cast<int> (n));
+  ASSERT_FALSE (excluded.empty ());
+  excluded.push_back (-1);  // ignored, as are indices past the graph
+  excluded.push_back (static_cast<int> (graph->numNodes ()) + 5);
+  FeatureGraphMatcher matcher;
+  matcher.setSeed (1);
+  matcher.setExcludedNodes (excluded);
+  EXPECT_EQ (matcher.getExcludedNodes ().size (), excluded.size ());
+  const MatchRun run = runMatcher (matcher, graph);
+  SCOPED_TRACE (describe (scene, *graph, run.result));
+  ASSERT_TRUE (run.ok);
+  expectWellFormed (run.result, *graph, matcher);
+  ASSERT_EQ (run.result.sets.size (), 1u);
+  EXPECT_EQ (copiesOf (scene, *graph, run.result.sets.front ()), (std::set<int>{0, 1, 2}));
+  for (const MatchedInstance& instance : run.result.sets.front ().instances)
+    for (const int node : instance.features)
+      if (node >= 0)
+        EXPECT_NE (scene.copy_of[static_cast<std::size_t> (node)], 3) << "node " << node;
+}
+
 TEST_F (FeatureGraphMatcherTest, EverySeedEdgeAsTheThesisFindsTheSameCopies)
 {
   // setSeedEdgesPerFeature (0): every edge is a seed candidate (thesis ch. 2.4.5), not only

@@ -544,7 +544,8 @@ TEST (SymmetricRegionGrowing, MirroredCopyOfAnAsymmetricPieceStaysMirrored)
 namespace {
 
 /** Grow \a seeds on \a scene (point-wise) with the seed alignment and the refinement after the
-  * first pass switched as given. */
+  * first pass switched as given, and no check of few-feature instances (these scenes have
+  * three copies: too few for a set of two-feature instances, which the check wants four of). */
 Grown
 growWith (const Scene& scene, const SymmetrySet& seeds, bool align_seeds, bool refine_transforms)
 {
@@ -552,6 +553,7 @@ growWith (const Scene& scene, const SymmetrySet& seeds, bool align_seeds, bool r
   parameters.method = GrowingMethod::point_wise;
   parameters.align_seeds = align_seeds;
   parameters.refine_transforms = refine_transforms;
+  parameters.verify_below_seeds = 0;
   return growWithParameters (scene, seeds, parameters);
 }
 
@@ -614,6 +616,65 @@ TEST (SymmetricRegionGrowing, TwoFeatureMirrorImageGetsItsReflectionAtTheSeeds)
     if (set.instances.size () == 3)
       covered = coveredShare (scene, unaligned.result, 2) >= 0.9;
   EXPECT_FALSE (covered);
+}
+
+TEST (SymmetricRegionGrowing, FewFeatureInstancesAreCheckedOnTheData)
+{
+  // Six copies of the L-shaped bump, matched by two features each: four translated copies, a
+  // mirror image given the proper motion that fits its two features, and copy 5 given a false
+  // match: a quarter turn about the bump, which lays the bump on the bump but not the L on the
+  // L. The check keeps the five true instances (the mirror image with its reflection) and drops
+  // the false one.
+  const Eigen::Matrix4d mirror = mirroredInX (translated (2.37, 0.06, 0.09));
+  const std::vector<Eigen::Matrix4d> placements = {translated (0, 0, 0),       translated (1.21, -0.04, 0.03),
+                                                   mirror,                     translated (3.55, 0.02, -0.04),
+                                                   translated (4.74, -0.03, 0.0), translated (5.93, 0.05, 0.02)};
+  const Scene scene = piecesScene (lShapedBump (), placements, kPieceSpacing, 11);
+  const Piece piece = lShapedBump ();
+  const std::vector<Eigen::Vector3d> features = {piece.point (0.15, -0.125), piece.point (-0.22, 0.15)};
+  std::vector<Eigen::Matrix4d> given = placements;
+  given[2] = mirror * reflectionThrough (features[0], features[1]);
+  Eigen::Matrix4d quarter = Eigen::Matrix4d::Identity ();  // about the vertical through the bump
+  quarter.topLeftCorner<3, 3> () = Eigen::AngleAxisd (M_PI / 2.0, Eigen::Vector3d::UnitZ ()).toRotationMatrix ();
+  const Eigen::Vector3d bump (0.15, -0.125, 0.0);
+  quarter.topRightCorner<3, 1> () = bump - quarter.topLeftCorner<3, 3> () * bump;
+  given[5] = placements[5] * quarter;
+  const SymmetrySet seeds = seedsWithTransforms (scene, given, features);
+  const auto& reference = scene.truth.instance_sets.front ().instances.front ().point_indices;
+
+  pcl_symmetry::RegionGrowingParameters parameters;
+  parameters.method = GrowingMethod::point_wise;
+  ASSERT_EQ (parameters.verify_below_seeds, 4);  // the default checks two-feature instances
+  const Grown checked = growWithParameters (scene, seeds, parameters);
+  print ("two features, six copies, one false match", score (scene, checked.result), checked);
+  EXPECT_EQ (checked.statistics.unverified_instances, 1u);
+  ASSERT_EQ (checked.result.instance_sets.size (), 1u);
+  const auto& instances = checked.result.instance_sets.front ().instances;
+  ASSERT_EQ (instances.size (), 5u);
+  for (std::size_t j = 0; j < 5; ++j) {
+    EXPECT_EQ (instances[j].id, static_cast<int> (j) + 1);
+    EXPECT_GE (coveredShare (scene, checked.result, j), 0.9) << "instance " << j;
+    // The mirror image within a spacing: the L is flat, so point-to-plane ICP cannot fix its
+    // turn about the round bump, which its start (the reflection through the seeds) sets.
+    const double error = transformError (scene, reference, instances[j].transform, placements[j]);
+    EXPECT_LT (error, (j == 2 ? 1.0 : 0.2) * kPieceSpacing) << "instance " << j;
+  }
+  EXPECT_NEAR (determinant (instances[2].transform), -1.0, 1e-4);
+
+  // Unchecked, the false match is grown too: over its copy, which it does not fit.
+  parameters.verify_below_seeds = 0;
+  const Grown unchecked = growWithParameters (scene, seeds, parameters);
+  EXPECT_EQ (unchecked.statistics.unverified_instances, 0u);
+  ASSERT_EQ (unchecked.result.instance_sets.size (), 1u);
+  EXPECT_EQ (unchecked.result.instance_sets.front ().instances.size (), 6u);
+
+  // Three true two-feature instances are too little evidence: the set is dropped.
+  parameters.verify_below_seeds = 4;
+  SymmetrySet three = seedsWithTransforms (scene, given, features);
+  three.instance_sets.front ().instances.resize (3);
+  const Grown few = growWithParameters (scene, three, parameters);
+  EXPECT_TRUE (few.result.instance_sets.empty ());
+  EXPECT_EQ (few.statistics.unverified_instances, 3u);
 }
 
 TEST (SymmetricRegionGrowing, SeedAlignmentCorrectsAnInaccurateMatch)

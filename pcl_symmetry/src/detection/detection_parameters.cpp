@@ -56,6 +56,10 @@ checkParameters (const DetectionParameters& p)
   atLeast ("matching.iterations", p.matching.iterations, 1);
   atLeast ("matching.min_instances", p.matching.min_instances, 2);
   atLeast ("matching.min_features", p.matching.min_features, 2);
+  if (p.matching.weak_min_features != 0 &&
+      !(p.matching.weak_min_features >= 2 && p.matching.weak_min_features < p.matching.min_features))
+    fail ("matching.weak_min_features", "must be 0 (no second match) or in [2, matching.min_features)",
+          p.matching.weak_min_features);
   if (p.threads < 0 || p.threads > 256)
     fail ("threads", "must be in [0, 256] (0 = all cores)", p.threads);
   checkParameters (p.growing);

@@ -92,6 +92,43 @@ treeOf (const Cloud& cloud)
   return std::make_shared<const PointKdTree> (std::move (points));
 }
 
+/** The nodes a second, weaker match must leave alone: those the first match took, and those
+  * inside the extent of a matched pattern (the box of its features in the urshape frame, grown
+  * by their largest scale, carried into each instance). The keypoints of a window that its
+  * match did not use are parts of that window, not a repetition of their own. */
+std::vector<int>
+nodesOfMatchedPatterns (const FeatureGraph& graph, const MatchResult& matching)
+{
+  std::vector<char> inside (graph.numNodes (), 0);
+  for (const MatchedSet& set : matching.sets) {
+    std::vector<Eigen::Affine3d> to_urshape;
+    for (const MatchedInstance& instance : set.instances)
+      to_urshape.emplace_back (Eigen::Affine3d (instance.transform).inverse ());
+    Eigen::AlignedBox3d box;
+    double margin = 0.0;
+    for (std::size_t i = 0; i < set.instances.size (); ++i)
+      for (const int node : set.instances[i].features)
+        if (node >= 0) {
+          const FeatureNode& f = graph.node (static_cast<std::size_t> (node));
+          inside[static_cast<std::size_t> (node)] = 1;
+          box.extend (to_urshape[i] * f.position.cast<double> ());
+          margin = std::max (margin, static_cast<double> (f.scale));
+        }
+    if (box.isEmpty ())
+      continue;
+    box.min ().array () -= margin;
+    box.max ().array () += margin;
+    for (std::size_t n = 0; n < graph.numNodes (); ++n)
+      for (std::size_t i = 0; i < to_urshape.size () && !inside[n]; ++i)
+        inside[n] = box.contains (to_urshape[i] * graph.node (n).position.cast<double> ());
+  }
+  std::vector<int> nodes;
+  for (std::size_t n = 0; n < inside.size (); ++n)
+    if (inside[n])
+      nodes.push_back (static_cast<int> (n));
+  return nodes;
+}
+
 } // namespace
 
 void
@@ -248,30 +285,52 @@ SymmetryDetector::detect (const Scan& scan) const
     return result;
   SymmetrySet matched;
   {
+    const auto configure = [&] (FeatureGraphMatcher& matcher, int min_features) {
+      matcher.setInputGraph (graph);
+      matcher.setSeed (p.seed);
+      matcher.setEpsilon (p.matching.epsilon);
+      matcher.setPositionTolerance (p.matching.position_tolerance);
+      matcher.setNormalTolerance (p.matching.normal_tolerance);
+      matcher.setDescriptorTolerance (p.matching.descriptor_tolerance);
+      matcher.setScaleTolerance (p.matching.scale_tolerance);
+      matcher.setAllowReflections (p.matching.allow_reflections);
+      matcher.setNumberOfIterations (p.matching.iterations);
+      matcher.setMinInstances (p.matching.min_instances);
+      matcher.setMinFeatures (min_features);
+      matcher.setNumberOfThreads (threads);
+      if (p.matching.icp_verification)
+        matcher.setCandidateVerifier (IcpCandidateVerifier<pcl::PointXYZ> (cloud, graph));
+    };
+    const bool weak_pass = p.matching.weak_min_features > 0 && p.matching.weak_min_features < p.matching.min_features;
+    const double share = weak_pass ? 0.5 : 1.0;  // of the matching's progress
     FeatureGraphMatcher matcher;
-    matcher.setInputGraph (graph);
-    matcher.setSeed (p.seed);
-    matcher.setEpsilon (p.matching.epsilon);
-    matcher.setPositionTolerance (p.matching.position_tolerance);
-    matcher.setNormalTolerance (p.matching.normal_tolerance);
-    matcher.setDescriptorTolerance (p.matching.descriptor_tolerance);
-    matcher.setScaleTolerance (p.matching.scale_tolerance);
-    matcher.setAllowReflections (p.matching.allow_reflections);
-    matcher.setNumberOfIterations (p.matching.iterations);
-    matcher.setMinInstances (p.matching.min_instances);
-    matcher.setMinFeatures (p.matching.min_features);
-    matcher.setNumberOfThreads (threads);
-    if (p.matching.icp_verification)
-      matcher.setCandidateVerifier (IcpCandidateVerifier<pcl::PointXYZ> (cloud, graph));
+    configure (matcher, p.matching.min_features);
     // Not cancelled inside (a cancelled match () logs an error; matching is short): the
     // check before growing stops the run.
     matcher.setProgressCallback ([&] (double f) {
-      report ("matching", f);
+      report ("matching", share * f);
       return true;
     });
     if (graph->numNodes () > 0)
       matcher.match (matched);
     result.matching = matcher.getResult ();
+    // The second pass: among the features no instance took, instances of fewer features
+    // (a glyph with two keypoints), which the growing verifies on the data around them.
+    if (weak_pass && graph->numNodes () > 0) {
+      FeatureGraphMatcher weak;
+      configure (weak, p.matching.weak_min_features);
+      weak.setExcludedNodes (nodesOfMatchedPatterns (*graph, result.matching));
+      weak.setProgressCallback ([&] (double f) {
+        report ("matching", share + share * f);
+        return true;
+      });
+      SymmetrySet more;
+      weak.match (more);
+      for (InstanceSet& set : more.instance_sets)
+        matched.instance_sets.push_back (std::move (set));
+      for (const MatchedSet& set : weak.getResult ().sets)
+        result.matching.sets.push_back (set);
+    }
   }
   result.timings_ms.emplace_back ("matching", millisecondsSince (start));
 

@@ -268,6 +268,9 @@ fields ()
         wholeField ("matching.min_features",
                     [] (auto& p) -> auto& { return p.matching.min_features; }, positive_count,
                     "Fewest features of an instance"),
+        wholeField ("matching.weak_min_features",
+                    [] (auto& p) -> auto& { return p.matching.weak_min_features; }, non_negative,
+                    "Second match over the free features with this many per instance; 0 = none"),
         booleanField ("matching.icp_verification",
                       [] (auto& p) -> auto& { return p.matching.icp_verification; },
                       "Verify candidate instances with ICP during pattern expansion"),
@@ -310,6 +313,9 @@ fields ()
                       [] (auto& p) -> auto& { return p.growing.align_seeds; },
                       "Before growing, align each instance by ICP around its seeds (and try "
                       "the mirror image where the features leave the handedness open)"),
+        wholeField ("growing.verify_below_seeds",
+                    [] (auto& p) -> auto& { return p.growing.verify_below_seeds; }, non_negative,
+                    "Check instances of fewer seeds on the data around them; 0 = none"),
         booleanField ("growing.complete_sets",
                       [] (auto& p) -> auto& { return p.growing.complete_sets; },
                       "After the first pass, add the instances a composition of a set's "

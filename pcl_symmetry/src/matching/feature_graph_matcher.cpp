@@ -64,16 +64,25 @@ solutionScore (const std::vector<MatchedSet>& sets)
 }
 
 /** Pattern expansion: sets grown from importance-sampled seed edges among the unused
-  * features, until no seed is left or max_failures seeds in a row grow nothing. */
+  * features (\a excluded are used from the start), until no seed is left or max_failures
+  * seeds in a row grow nothing. */
 Solution
-runIteration (const matching_detail::Context& context, std::uint32_t seed, int iteration,
-              int max_failures, const std::atomic<bool>& cancelled)
+runIteration (const matching_detail::Context& context, const std::vector<int>& excluded,
+              std::uint32_t seed, int iteration, int max_failures, const std::atomic<bool>& cancelled)
 {
   using namespace matching_detail;
   std::seed_seq sequence{seed, static_cast<std::uint32_t> (iteration), 0x5eedu};
   std::mt19937 rng (sequence);
   Occupancy occupancy (context.graph->numNodes ());
   ImportanceSampler sampler (context.importance);
+  const auto use = [&] (int node) {
+    occupancy.markUsed (node);
+    for (const int e : context.incident_edges[static_cast<std::size_t> (node)])
+      sampler.kill (static_cast<std::size_t> (e));
+  };
+  for (const int node : excluded)
+    if (node >= 0 && static_cast<std::size_t> (node) < context.graph->numNodes ())
+      use (node);
   Solution solution;
   int failures = 0;
   while (sampler.alive () > 0 && failures < max_failures && !cancelled.load ()) {
@@ -87,11 +96,8 @@ runIteration (const matching_detail::Context& context, std::uint32_t seed, int i
     failures = 0;
     for (const MatchedInstance& instance : set.instances)
       for (const int node : instance.features)
-        if (node >= 0) {
-          occupancy.markUsed (node);
-          for (const int e : context.incident_edges[static_cast<std::size_t> (node)])
-            sampler.kill (static_cast<std::size_t> (e));
-        }
+        if (node >= 0)
+          use (node);
     solution.sets.push_back (std::move (set));
   }
   solution.score = solutionScore (solution.sets);
@@ -247,7 +253,7 @@ FeatureGraphMatcher::match (SymmetrySet& symmetry)
     if (cancelled.load ())
       continue;
     solutions[static_cast<std::size_t> (iteration)] =
-        runIteration (context, seed_, iteration, max_seed_failures_, cancelled);
+        runIteration (context, excluded_nodes_, seed_, iteration, max_seed_failures_, cancelled);
 #pragma omp critical(pcl_symmetry_matcher_progress)
     {
       ++done;

@@ -7,6 +7,7 @@ target_sources(pcl_symmetry PRIVATE
   grid_growing.cpp
   region_alignment.cpp
   seed_alignment.cpp
+  weak_instance_check.cpp
   set_completion.cpp
   transform_refinement.cpp
   point_residuals.cpp

@@ -228,6 +228,7 @@ growSymmetricRegions (const GrowingInput& input, const SymmetrySet& seeds,
   if (!context.instances.empty () && input.points.size () >= 3) {
     if (parameters.align_seeds)
       growing_detail::alignSeeds (context);
+    context.statistics.unverified_instances = growing_detail::checkWeakInstances (context);
     const bool ok = grow (context, progress, 0.0, 0.45);
     const bool dropped = ok && dropUnsupported (context);
     if (ok && parameters.refine_transforms)

@@ -18,6 +18,12 @@ namespace growing_detail {
 void
 alignSeeds (Context& context);
 
+/** Ch. 2.4.5, after alignSeeds (): drop the instances with fewer than verify_below_seeds seeds
+  * whose reference surface near the seeds does not lie distinctly on the data around their
+  * own seeds; sets left with one instance are cleared. \return how many were dropped. */
+std::size_t
+checkWeakInstances (Context& context);
+
 /** Ch. 2.5: grow every instance point by point from its seeds; fills context.labels.
   * \return false when \a progress cancelled. */
 bool

@@ -4,9 +4,11 @@
 #include "region_alignment.h"
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace pcl_symmetry {
 namespace growing_detail {
@@ -199,6 +201,70 @@ fitToData (const Context& context, const std::vector<int>& source, const std::ve
     fit.residual = sum / static_cast<double> (covered);
   }
   return fit;
+}
+
+double
+shiftedResidual (const Context& context, const std::vector<int>& source, const std::vector<int>& target,
+                 const PointKdTree& tree, const Eigen::Affine3f& map, const Eigen::Vector3f& normal, float shift)
+{
+  const Eigen::Vector3f up = normal.normalized ();
+  const Eigen::Vector3f t1 = up.unitOrthogonal ();
+  const Eigen::Vector3f t2 = up.cross (t1);
+  double best = std::numeric_limits<double>::max ();
+  for (const Eigen::Vector3f& step : {t1, Eigen::Vector3f (-t1), t2, Eigen::Vector3f (-t2)}) {
+    const Eigen::Affine3f moved = Eigen::Translation3f (shift * step) * map;
+    best = std::min (best, fitToData (context, source, target, tree, moved).residual);
+  }
+  return best;
+}
+
+std::vector<Eigen::Affine3f>
+seedAmbiguities (const Context& context, const std::vector<int>& seeds, bool reflections, bool on_line_only)
+{
+  if (seeds.size () < 2)
+    return {};
+  const auto& points = *context.points;
+  Eigen::Vector3f centre = Eigen::Vector3f::Zero ();
+  for (const int s : seeds)
+    centre += points[static_cast<std::size_t> (s)];
+  centre /= static_cast<float> (seeds.size ());
+  Eigen::Matrix3f scatter = Eigen::Matrix3f::Zero ();
+  for (const int s : seeds) {
+    const Eigen::Vector3f d = points[static_cast<std::size_t> (s)] - centre;
+    scatter += d * d.transpose ();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3f> pca (scatter);
+  const Eigen::Vector3f line = pca.eigenvectors ().col (2);
+  for (const int s : seeds) {
+    const Eigen::Vector3f d = points[static_cast<std::size_t> (s)] - centre;
+    if (on_line_only && (d - d.dot (line) * line).norm () > context.tolerances.distance)
+      return {};
+  }
+  // The normals' mean direction across the line (signs aligned with the first).
+  const Eigen::Vector3f first = context.normals[static_cast<std::size_t> (seeds.front ())];
+  Eigen::Vector3f mean = Eigen::Vector3f::Zero ();
+  for (const int s : seeds) {
+    const Eigen::Vector3f n = context.normals[static_cast<std::size_t> (s)];
+    mean += n.dot (first) < 0.0f ? -n : n;
+  }
+  mean -= mean.dot (line) * line;
+  if (mean.norm () < 1e-6f)
+    return {};  // normals along the line: no plane through it holds them
+  const Eigen::Vector3f up = mean.normalized ();
+  const Eigen::Vector3f across = line.cross (up).normalized ();
+  const auto about = [&centre] (const Eigen::Matrix3f& linear) {
+    Eigen::Affine3f motion = Eigen::Affine3f::Identity ();
+    motion.linear () = linear;
+    motion.translation () = centre - linear * centre;
+    return motion;
+  };
+  const Eigen::Matrix3f identity = Eigen::Matrix3f::Identity ();
+  std::vector<Eigen::Affine3f> out{about (2.0f * up * up.transpose () - identity)};  // half turn
+  if (reflections) {
+    out.push_back (about (identity - 2.0f * across * across.transpose ()));
+    out.push_back (about (identity - 2.0f * line * line.transpose ()));
+  }
+  return out;
 }
 
 } // namespace growing_detail

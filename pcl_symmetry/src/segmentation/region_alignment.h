@@ -66,5 +66,25 @@ DataFit
 fitToData (const Context& context, const std::vector<int>& source, const std::vector<int>& target,
            const PointKdTree& tree, const Eigen::Affine3f& map);
 
+/** The best capped residual (fitToData ()) of \a map shifted by \a shift along the surface,
+  * one step each way along two directions normal to \a normal (in the target's frame): a
+  * pattern that fits clearly worse shifted is distinct, a plain wall fits anywhere. */
+double
+shiftedResidual (const Context& context, const std::vector<int>& source, const std::vector<int>& target,
+                 const PointKdTree& tree, const Eigen::Affine3f& map, const Eigen::Vector3f& normal, float shift);
+
+/** The motions of the reference onto itself that \a seeds cannot rule out, beside the
+  * identity, when the seeds lie on a line (within the distance tolerance): with n the seeds'
+  * mean normal across the line, the reflection in the plane of the line and n, the half turn
+  * about n through the seeds' centre (the features' ends swapped), and their product, the
+  * reflection in the plane across the line. Reflections only when \a reflections. None when the
+  * seeds span a plane (then they fix the motion), unless \a on_line_only is false: then the
+  * line is the seeds' principal direction, and the motions map the seeds only roughly onto
+  * themselves (a start for ICP where a few features were matched loosely, as a mirrored glyph's
+  * three bumps by a proper motion). */
+std::vector<Eigen::Affine3f>
+seedAmbiguities (const Context& context, const std::vector<int>& seeds, bool reflections,
+                 bool on_line_only = true);
+
 } // namespace growing_detail
 } // namespace pcl_symmetry

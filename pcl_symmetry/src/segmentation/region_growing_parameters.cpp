@@ -75,6 +75,8 @@ checkParameters (const RegionGrowingParameters& p)
   checkShare ("hole_share", p.hole_share);
   if (!(p.min_seed_support >= 0.0 && p.min_seed_support <= 1.0))
     fail ("min_seed_support", "must be in [0, 1]", p.min_seed_support);
+  if (p.verify_below_seeds < 0 || p.verify_below_seeds > 1000)
+    fail ("verify_below_seeds", "must be in [0, 1000] (0 = check no instance)", p.verify_below_seeds);
   if (p.min_hole_points < 3 || p.min_hole_points > 100)
     fail ("min_hole_points", "must be in [3, 100] (a plane needs 3 points)", p.min_hole_points);
 }

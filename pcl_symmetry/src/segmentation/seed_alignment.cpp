@@ -19,8 +19,6 @@
 #include "growing_stages.h"
 #include "region_alignment.h"
 
-#include <Eigen/Eigenvalues>
-
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -42,61 +40,6 @@ constexpr float kDefaultRadiusSpacings = 8.0f;
 constexpr float kTargetMargin = 1.5f;
 /** An alternative motion must bring the residual down to this share of the transform's. */
 constexpr double kClearlyBetter = 0.5;
-
-/** The motions of the reference onto itself that \a seeds cannot rule out, beside the
-  * identity, when the seeds lie on a line (within the distance tolerance): with n the seeds'
-  * mean normal across the line, the reflection in the plane of the line and n, the half turn
-  * about n through the seeds' centre (the features' ends swapped), and their product, the
-  * reflection in the plane across the line. Reflections only when \a reflections. None when the
-  * seeds span a plane: then they fix the motion. */
-std::vector<Eigen::Affine3f>
-seedAmbiguities (const Context& context, const std::vector<int>& seeds, bool reflections)
-{
-  if (seeds.size () < 2)
-    return {};
-  const auto& points = *context.points;
-  Eigen::Vector3f centre = Eigen::Vector3f::Zero ();
-  for (const int s : seeds)
-    centre += points[static_cast<std::size_t> (s)];
-  centre /= static_cast<float> (seeds.size ());
-  Eigen::Matrix3f scatter = Eigen::Matrix3f::Zero ();
-  for (const int s : seeds) {
-    const Eigen::Vector3f d = points[static_cast<std::size_t> (s)] - centre;
-    scatter += d * d.transpose ();
-  }
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3f> pca (scatter);
-  const Eigen::Vector3f line = pca.eigenvectors ().col (2);
-  for (const int s : seeds) {
-    const Eigen::Vector3f d = points[static_cast<std::size_t> (s)] - centre;
-    if ((d - d.dot (line) * line).norm () > context.tolerances.distance)
-      return {};
-  }
-  // The normals' mean direction across the line (signs aligned with the first).
-  const Eigen::Vector3f first = context.normals[static_cast<std::size_t> (seeds.front ())];
-  Eigen::Vector3f mean = Eigen::Vector3f::Zero ();
-  for (const int s : seeds) {
-    const Eigen::Vector3f n = context.normals[static_cast<std::size_t> (s)];
-    mean += n.dot (first) < 0.0f ? -n : n;
-  }
-  mean -= mean.dot (line) * line;
-  if (mean.norm () < 1e-6f)
-    return {};  // normals along the line: no plane through it holds them
-  const Eigen::Vector3f up = mean.normalized ();
-  const Eigen::Vector3f across = line.cross (up).normalized ();
-  const auto about = [&centre] (const Eigen::Matrix3f& linear) {
-    Eigen::Affine3f motion = Eigen::Affine3f::Identity ();
-    motion.linear () = linear;
-    motion.translation () = centre - linear * centre;
-    return motion;
-  };
-  const Eigen::Matrix3f identity = Eigen::Matrix3f::Identity ();
-  std::vector<Eigen::Affine3f> out{about (2.0f * up * up.transpose () - identity)};  // half turn
-  if (reflections) {
-    out.push_back (about (identity - 2.0f * across * across.transpose ()));
-    out.push_back (about (identity - 2.0f * line * line.transpose ()));
-  }
-  return out;
-}
 
 struct Job
 {

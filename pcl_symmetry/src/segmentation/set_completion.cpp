@@ -241,15 +241,8 @@ completeSets (Context& context, const std::vector<std::vector<int>>& region)
         continue;
       // Distinct: shifted by half the seed scale along the surface, the pattern fits clearly
       // worse (on a plain wall, which fits anywhere, it does not).
-      const Eigen::Vector3f normal = (fitted.linear () * seed_normal).normalized ();
-      const Eigen::Vector3f t1 = normal.unitOrthogonal ();
-      const Eigen::Vector3f t2 = normal.cross (t1);
-      double shifted = std::numeric_limits<double>::max ();
-      const Eigen::Vector3f steps[] = {t1, -t1, t2, -t2};
-      for (const Eigen::Vector3f& step : steps) {
-        const Eigen::Affine3f moved = Eigen::Translation3f (0.5f * scale * step) * fitted;
-        shifted = std::min (shifted, fitToData (context, source, all, tree, moved).residual);
-      }
+      const double shifted =
+          shiftedResidual (context, source, all, tree, fitted, fitted.linear () * seed_normal, 0.5f * scale);
       if (shifted < kDistinct * fit.residual + floor)
         continue;
       share[static_cast<std::size_t> (k)] = fit.share;

@@ -71,6 +71,11 @@ struct PCL_SYMMETRY_EXPORT MatchingParameters
   int min_instances = 2;
   /** "matching.min_features": features an instance needs. */
   int min_features = 4;
+  /** "matching.weak_min_features": a second match over the features the first left free,
+    * with this many features per instance (a relief glyph may carry two keypoints); the
+    * growing checks such instances on the data (growing.verify_below_seeds). 0 = no second
+    * match; else in [2, min_features). */
+  int weak_min_features = 2;
   /** "matching.icp_verification": verify candidate instances with ICP against the cloud
     * during pattern expansion (ch. 2.4.5, second stage, for noisy data). */
   bool icp_verification = false;

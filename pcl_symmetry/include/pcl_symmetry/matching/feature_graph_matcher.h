@@ -254,6 +254,20 @@ public:
     descriptor_distance_ = std::move (distance);
   }
 
+  /** Nodes the matching must leave alone (default none): no instance uses them, as if an
+    * earlier match had taken them. A second match with fewer features per instance can so look
+    * only where a first one found nothing. Indices outside the graph are ignored. */
+  void
+  setExcludedNodes (std::vector<int> nodes)
+  {
+    excluded_nodes_ = std::move (nodes);
+  }
+  const std::vector<int>&
+  getExcludedNodes () const
+  {
+    return excluded_nodes_;
+  }
+
   /** Optional check of every candidate instance (default none). */
   void
   setCandidateVerifier (CandidateVerifier verifier)
@@ -292,6 +306,7 @@ public:
 
 private:
   std::shared_ptr<const FeatureGraph> graph_;
+  std::vector<int> excluded_nodes_;
   std::uint32_t seed_ = 1;
   double epsilon_ = 1.0;
   double position_tolerance_ = 0.5;

@@ -103,6 +103,12 @@ struct PCL_SYMMETRY_EXPORT RegionGrowingParameters
     * (a mirrored glyph matched by two features). */
   bool align_seeds = true;
 
+  /** Instances with fewer seeds (matched features) than this are checked on the data after
+    * the seed alignment and dropped when the reference's surface around its seeds, carried
+    * over by the transform, does not lie on the data there or fits as well when shifted (two
+    * features match between many pieces that are not repetitions). 0 checks none. */
+  int verify_below_seeds = 4;
+
   /** Re-estimate every instance's transform with ICP once its region has grown (ch. 2.5,
     * "Improving the accuracy"), then grow again with the refined transforms. A mirrored
     * instance then also takes the proper motion with its set's most common linear part when
@@ -159,6 +165,9 @@ struct PCL_SYMMETRY_EXPORT GrowingStatistics
     * their transform. */
   std::size_t seed_aligned = 0;
   std::size_t seed_mirrored = 0;
+  /** Instances of few seeds dropped because the data around them does not confirm them
+    * (RegionGrowingParameters::verify_below_seeds). */
+  std::size_t unverified_instances = 0;
   /** Instances the set completion added. */
   std::size_t completed_instances = 0;
 };

@@ -1,0 +1,221 @@
+/** \file weak_instance_check.cpp  After the seed alignment, the instances matched by only a few
+  * features are checked on the data around their seeds (thesis ch. 2.4.5: "Only if ICP
+  * converges there, the edge is taken").
+  *
+  * Two features match between many pieces that are not repetitions: two like bumps of two
+  * different glyphs, two corners of a wall. Such an instance (fewer seeds than
+  * verify_below_seeds) is kept only when the reference's surface near its seeds, carried over
+  * by the transform, lies on the data there:
+  *   - covered: data under at least kMinCovered of it (occlusion holes aside);
+  *   - close: capped residual within kResidualNoise x (2 noise^2 + (kSampling spacing)^2), what
+  *     two noisy samplings of one surface leave;
+  *   - distinct: shifted by half the seed scale along the surface, it fits at least kDistinct
+  *     times worse (a wall or a plane fits anywhere).
+  * The compared surface reaches kRadiusScales seed scales from the seeds: the features' own
+  * neighbourhoods, which are alike by construction, and the ring around them, which is where
+  * two different glyphs differ; farther out a neighbouring glyph may differ.
+  *
+  * Where the transform fails, ICP on these neighbourhoods is tried from it and from the
+  * matcher's transform (the seed alignment may have been pulled by a neighbour), each also
+  * composed with the motions the matched seeds leave roughly open: with two or three features
+  * on a relief, a half turn and two reflections (a mirrored glyph whose bumps a proper motion
+  * matched within the tolerances). The best that passes becomes the instance's transform.
+  *
+  * A set of such instances must then hold as much evidence as the smallest set of well
+  * matched ones, two instances of verify_below_seeds features: with two features per instance,
+  * four instances. Fewer, and the set is dropped. */
+
+#include "growing_stages.h"
+#include "region_alignment.h"
+
+#include <pcl/console/print.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <vector>
+
+namespace pcl_symmetry {
+namespace growing_detail {
+
+namespace {
+
+constexpr std::size_t kSourcePoints = 1500;
+constexpr std::size_t kTargetPoints = 8000;
+constexpr float kDefaultRadiusSpacings = 8.0f;
+/** The compared surface: within this many seed scales of the reference's seeds. */
+constexpr float kRadiusScales = 1.5f;
+/** Data under at least this share of it (holes aside). */
+constexpr double kMinCovered = 0.5;
+/** Its capped residual at most kResidualNoise x (2 noise^2 + (kSampling spacing)^2): two
+  * noisy samplings of one surface, plus what the sampling alone leaves on a curved one. */
+constexpr double kResidualNoise = 4.0;
+constexpr double kSampling = 0.05;
+/** Shifted by half the seed scale along the surface, it fits at least this many times worse. */
+constexpr double kDistinct = 2.0;
+
+/** The reference's surface near its seeds and the data around an instance's seeds. */
+struct Neighbourhoods
+{
+  std::vector<int> source;
+  std::vector<int> target;
+  std::unique_ptr<PointKdTree> tree;
+};
+
+Neighbourhoods
+neighbourhoodsOf (const Context& context, const GrowInstance& reference, const GrowInstance& instance,
+                  float scale)
+{
+  const auto& points = *context.points;
+  Neighbourhoods n;
+  const float radius = kRadiusScales * scale;
+  n.source = subsample (neighbourhood (context, reference.seeds, radius), kSourcePoints);
+  n.target = subsample (neighbourhood (context, instance.seeds, radius + 0.5f * scale + 2.0f * context.tolerances.distance),
+                        kTargetPoints);
+  std::vector<Eigen::Vector3f> target_points;
+  target_points.reserve (n.target.size ());
+  for (const int t : n.target)
+    target_points.push_back (points[static_cast<std::size_t> (t)]);
+  n.tree = std::make_unique<PointKdTree> (std::move (target_points));
+  return n;
+}
+
+/** The reference's seeds that \a instance has a counterpart of (the nearest to the image of
+  * each of its seeds under \a to_reference): an instance may lack features of the urshape, and
+  * the features it has are what fixed its transform. */
+std::vector<int>
+matchedSeeds (const Context& context, const GrowInstance& reference, const GrowInstance& instance,
+              const Eigen::Affine3f& to_reference)
+{
+  const auto& points = *context.points;
+  std::vector<int> matched;
+  for (const int seed : instance.seeds) {
+    const Eigen::Vector3f image = to_reference * points[static_cast<std::size_t> (seed)];
+    int nearest = reference.seeds.front ();
+    for (const int candidate : reference.seeds)
+      if ((points[static_cast<std::size_t> (candidate)] - image).squaredNorm () <
+          (points[static_cast<std::size_t> (nearest)] - image).squaredNorm ())
+        nearest = candidate;
+    matched.push_back (nearest);
+  }
+  std::sort (matched.begin (), matched.end ());
+  matched.erase (std::unique (matched.begin (), matched.end ()), matched.end ());
+  return matched;
+}
+
+/** How \a map lays the source on the target, and the best residual shifted by half \a scale
+  * along the surface (\a normal: the seeds' mean normal in the source's frame). */
+struct Probe
+{
+  DataFit fit;
+  double shifted = 0.0;
+};
+
+Probe
+probe (const Context& context, const Neighbourhoods& n, const Eigen::Affine3f& map, float scale,
+       const Eigen::Vector3f& normal)
+{
+  Probe out;
+  out.fit = fitToData (context, n.source, n.target, *n.tree, map);
+  out.shifted = shiftedResidual (context, n.source, n.target, *n.tree, map, map.linear () * normal, 0.5f * scale);
+  return out;
+}
+
+} // namespace
+
+std::size_t
+checkWeakInstances (Context& context)
+{
+  const int below = context.parameters.verify_below_seeds;
+  if (below <= 0)
+    return 0;
+  const auto& points = *context.points;
+  const float fallback = kDefaultRadiusSpacings * static_cast<float> (context.statistics.spacing);
+  const double noise = context.statistics.noise, spacing = context.statistics.spacing;
+  const double max_residual = kResidualNoise * (2.0 * noise * noise + kSampling * kSampling * spacing * spacing);
+  const auto fits = [&] (const Probe& p) {
+    return p.fit.covered >= kMinCovered && p.fit.residual <= max_residual && p.shifted >= kDistinct * p.fit.residual;
+  };
+  std::size_t dropped = 0;
+  for (GrowSet& set : context.sets) {
+    if (set.members.size () < 2)
+      continue;
+    const int r = set.members.front ();
+    const GrowInstance& reference = context.instances[static_cast<std::size_t> (r)];
+    if (reference.seeds.empty () || static_cast<int> (reference.seeds.size ()) >= below)
+      continue;
+    const float scale = std::max (reference.seed_radius > 0.0f ? reference.seed_radius : fallback,
+                                  2.0f * context.tolerances.distance);
+    Eigen::Vector3f anchor = Eigen::Vector3f::Zero (), normal = Eigen::Vector3f::Zero ();
+    const Eigen::Vector3f first = context.normals[static_cast<std::size_t> (reference.seeds.front ())];
+    for (const int seed : reference.seeds) {
+      anchor += points[static_cast<std::size_t> (seed)];
+      const Eigen::Vector3f n = context.normals[static_cast<std::size_t> (seed)];
+      normal += n.dot (first) < 0.0f ? -n : n;
+    }
+    anchor /= static_cast<float> (reference.seeds.size ());
+    std::vector<int> kept{r};
+    for (std::size_t k = 1; k < set.members.size (); ++k) {
+      const int m = set.members[k];
+      GrowInstance& instance = context.instances[static_cast<std::size_t> (m)];
+      if (instance.seeds.empty ())
+        continue;
+      const Neighbourhoods n = neighbourhoodsOf (context, reference, instance, scale);
+      if (n.source.size () < 10 || n.target.size () < 10)
+        continue;
+      const Eigen::Affine3f given = context.relative (r, m);
+      Probe p = probe (context, n, given, scale, normal);
+      bool ok = fits (p);
+      if (!ok) {
+        // ICP here, from the transform and from the matcher's own (the seed alignment looked
+        // farther out, where a neighbour may differ), each also composed with the motions the
+        // matched seeds leave open (two features: a half turn, two reflections).
+        const Eigen::Affine3f matched =
+            Eigen::Affine3f (instance.given.cast<float> ()) * Eigen::Affine3f (reference.given.cast<float> ()).inverse ();
+        std::vector<Eigen::Affine3f> motions{Eigen::Affine3f::Identity ()};
+        for (const Eigen::Affine3f& motion :
+             seedAmbiguities (context, matchedSeeds (context, reference, instance, given.inverse ()),
+                              context.allow_reflections, false))
+          motions.push_back (motion);
+        Eigen::Affine3f best = given;
+        for (const Eigen::Affine3f& start : {given, matched})
+          for (const Eigen::Affine3f& motion : motions) {
+            const Eigen::Affine3f aligned = alignCoarseToFine (context, n.source, n.target, start * motion, scale, anchor);
+            const Probe q = probe (context, n, aligned, scale, normal);
+            if (fits (q) && (!ok || q.fit.residual < p.fit.residual)) {
+              ok = true;
+              p = q;
+              best = aligned;
+            }
+          }
+        if (ok) {
+          instance.from_urshape = best * reference.from_urshape;
+          updateInverse (instance);
+          instance.refined = true;
+        }
+      }
+      PCL_DEBUG ("[pcl_symmetry::growSymmetricRegions] instance at seed %d (%zu seeds): covered %.2f, "
+                 "residual %.3g (at most %.3g), shifted %.3g: %s\n",
+                 instance.seeds.front (), instance.seeds.size (), p.fit.covered, p.fit.residual, max_residual,
+                 p.shifted, ok ? "kept" : "dropped");
+      if (ok)
+        kept.push_back (m);
+    }
+    // As much evidence as the smallest set of well-matched instances: two instances of
+    // `below` features each (two-feature instances: four of them).
+    const std::size_t needed = std::max<std::size_t> (
+        2, (2 * static_cast<std::size_t> (below) + reference.seeds.size () - 1) / reference.seeds.size ());
+    if (kept.size () < needed)
+      kept.clear ();
+    dropped += set.members.size () - kept.size ();
+    for (const int member : set.members)
+      context.instances[static_cast<std::size_t> (member)].active =
+          std::find (kept.begin (), kept.end (), member) != kept.end ();
+    set.members = std::move (kept);
+  }
+  return dropped;
+}
+
+} // namespace growing_detail
+} // namespace pcl_symmetry
