@@ -120,6 +120,39 @@ score (const Case& c, const DetectionResult& r, const std::string& name)
   return e;
 }
 
+/** Predicted instances (beyond each set's first) whose handedness relative to their set's
+  * first instance is the true one (first), and all of them (second); each predicted instance
+  * stands for the true instance holding most of its points. */
+std::pair<std::size_t, std::size_t>
+relativeHandedness (const Case& c, const DetectionResult& r)
+{
+  const auto truth_labels = c.truth.labels (c.points.size ());
+  const auto trueInstance = [&] (const pcl_symmetry::Instance& instance) -> const pcl_symmetry::Instance* {
+    std::map<std::uint32_t, std::size_t> count;
+    for (const int p : instance.point_indices)
+      ++count[truth_labels[static_cast<std::size_t> (p)]];
+    std::uint32_t best = 0;
+    std::size_t most = 0;
+    for (const auto& k : count)
+      if (k.first != 0 && k.second > most) {
+        most = k.second;
+        best = k.first;
+      }
+    return best == 0 ? nullptr : c.truth.findInstance (static_cast<int> (best));
+  };
+  std::size_t right = 0, all = 0;
+  for (const auto& set : r.symmetry.instance_sets) {
+    const pcl_symmetry::Instance* first = trueInstance (set.instances.front ());
+    for (std::size_t i = 1; i < set.instances.size () && first; ++i)
+      if (const pcl_symmetry::Instance* t = trueInstance (set.instances[i])) {
+        ++all;
+        right += (set.instances[i].isReflection () != set.instances.front ().isReflection ()) ==
+                 (t->isReflection () != first->isReflection ());
+      }
+  }
+  return {right, all};
+}
+
 } // namespace
 
 TEST (SymmetryDetector, Facade)
@@ -254,6 +287,10 @@ TEST (SymmetryDetector, ReliefIsScoredAgainstTruth)
   EXPECT_GE (e.instance_recall, 0.7);
   EXPECT_GE (e.precision, 0.9);
   EXPECT_GE (e.set_purity, 0.9);
+  // A mirrored glyph is found with a reflection (relative to its set's first instance).
+  const auto [right, all] = relativeHandedness (c, r);
+  EXPECT_GT (all, 30u);
+  EXPECT_EQ (right, all);
 
   // Without the second match nothing is found.
   DetectionParameters parameters;

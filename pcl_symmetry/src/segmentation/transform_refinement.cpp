@@ -49,14 +49,17 @@ dataAround (const Context& context, const std::vector<int>& region)
   return out;
 }
 
-/** A mirrored instance of a set whose other instances are mostly proper motions is replaced by
-  * the proper motion (with the set's most common linear part) that explains the data around it
+/** A mirrored instance of a set whose other instances are mostly proper motions, most of them
+  * with one linear part, is replaced by the proper motion (with that linear part) that explains the data around it
   * at least kProperShare as well, within kProperResidual: a mirror-symmetric piece (a window)
   * fits both ways, and the keypoints, which recur in only half the copies, cannot tell which
   * one is meant. The candidates put one seed point of the reference onto one of the
   * instance's, or keep the centre of the mapped seeds; the best is aligned by ICP, coarse to
   * fine. */
 constexpr double kProperShare = 0.9;
+/** Proper instances share a linear part when their rotations differ by at most this (degrees):
+  * a row of windows matched within a degree or two; glyphs turned every way do not. */
+constexpr float kSameLinearPartDeg = 10.0f;
 /** ... and lays the surfaces nearly as closely: cappedResidual () at most this many times the
   * mirrored transform's. A street scan sees a window left of the scanner like the mirror
   * image of one on its right (the reveals shadow the other way), so the proper motion of such
@@ -88,7 +91,7 @@ preferProperMotions (Context& context, const std::vector<std::vector<int>>& regi
     }
     if (mirrored.empty () || region[static_cast<std::size_t> (reference)].size () < min_points)
       continue;
-    const float angle_cos = context.tolerances.normal_cos;
+    const float angle_cos = std::cos (kSameLinearPartDeg * static_cast<float> (M_PI) / 180.0f);
     std::size_t best_votes = 0;
     Eigen::Matrix3f consensus = Eigen::Matrix3f::Identity ();
     for (const Eigen::Matrix3f& candidate : proper) {
@@ -100,6 +103,10 @@ preferProperMotions (Context& context, const std::vector<std::vector<int>>& regi
         consensus = candidate;
       }
     }
+    // Only where the proper instances share one linear part (a row of windows): copies turned
+    // every way (glyphs on a relief) have no common motion to prefer.
+    if (2 * best_votes <= proper.size ())
+      continue;
     const std::vector<int> source = subsample (region[static_cast<std::size_t> (reference)], kScoringPoints);
     const std::vector<int> quick = subsample (source, kCandidateScoringPoints);
     const GrowInstance& reference_instance = context.instances[static_cast<std::size_t> (reference)];

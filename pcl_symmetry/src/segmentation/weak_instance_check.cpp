@@ -15,11 +15,14 @@
   * neighbourhoods, which are alike by construction, and the ring around them, which is where
   * two different glyphs differ; farther out a neighbouring glyph may differ.
   *
-  * Where the transform fails, ICP on these neighbourhoods is tried from it and from the
-  * matcher's transform (the seed alignment may have been pulled by a neighbour), each also
-  * composed with the motions the matched seeds leave roughly open: with two or three features
-  * on a relief, a half turn and two reflections (a mirrored glyph whose bumps a proper motion
-  * matched within the tolerances). The best that passes becomes the instance's transform.
+  * Where the transform fails, ICP on these neighbourhoods is tried from it, from the matcher's
+  * transform (the seed alignment may have been pulled by a neighbour) and, with three or more
+  * matched seeds, from the seeds' own least-squares motions, proper and mirrored; each start
+  * also composed with the motions the matched seeds leave roughly open (a half turn and two
+  * reflections: a mirrored glyph whose bumps a proper motion matched within the tolerances).
+  * ICP pairs points within a whole seed scale at first (not half, as the seed alignment does):
+  * two seeds fix the turn about them only to their positions' error. The best start that
+  * passes becomes the instance's transform.
   *
   * A set of such instances must then hold as much evidence as the smallest set of well
   * matched ones, two instances of verify_below_seeds features: with two features per instance,
@@ -30,10 +33,13 @@
 
 #include <pcl/console/print.h>
 
+#include <Eigen/SVD>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <utility>
 #include <vector>
 
 namespace pcl_symmetry {
@@ -81,15 +87,15 @@ neighbourhoodsOf (const Context& context, const GrowInstance& reference, const G
   return n;
 }
 
-/** The reference's seeds that \a instance has a counterpart of (the nearest to the image of
-  * each of its seeds under \a to_reference): an instance may lack features of the urshape, and
-  * the features it has are what fixed its transform. */
-std::vector<int>
-matchedSeeds (const Context& context, const GrowInstance& reference, const GrowInstance& instance,
-              const Eigen::Affine3f& to_reference)
+/** Pairs (reference seed, instance seed): for each of \a instance's seeds, the reference's
+  * seed nearest to its image under \a to_reference. An instance may lack features of the
+  * urshape; the pairs are the features that fixed its transform. */
+std::vector<std::pair<int, int>>
+seedPairs (const Context& context, const GrowInstance& reference, const GrowInstance& instance,
+           const Eigen::Affine3f& to_reference)
 {
   const auto& points = *context.points;
-  std::vector<int> matched;
+  std::vector<std::pair<int, int>> pairs;
   for (const int seed : instance.seeds) {
     const Eigen::Vector3f image = to_reference * points[static_cast<std::size_t> (seed)];
     int nearest = reference.seeds.front ();
@@ -97,11 +103,53 @@ matchedSeeds (const Context& context, const GrowInstance& reference, const GrowI
       if ((points[static_cast<std::size_t> (candidate)] - image).squaredNorm () <
           (points[static_cast<std::size_t> (nearest)] - image).squaredNorm ())
         nearest = candidate;
-    matched.push_back (nearest);
+    pairs.emplace_back (nearest, seed);
   }
-  std::sort (matched.begin (), matched.end ());
-  matched.erase (std::unique (matched.begin (), matched.end ()), matched.end ());
-  return matched;
+  return pairs;
+}
+
+/** The least-squares motion of the reference seeds of \a pairs onto the instance seeds,
+  * normals included (each seed also as its point one \a scale along its normal, so the
+  * surface's side is kept), proper or \a improper (det -1: the mirror image). Identity when
+  * fewer than 3 pairs. */
+Eigen::Affine3f
+fitSeedPairs (const Context& context, const std::vector<std::pair<int, int>>& pairs, float scale, bool improper)
+{
+  const auto& points = *context.points;
+  std::vector<Eigen::Vector3f> from, to;
+  for (const auto& [r, m] : pairs) {
+    const auto rr = static_cast<std::size_t> (r), mm = static_cast<std::size_t> (m);
+    Eigen::Vector3f nr = context.normals[rr], nm = context.normals[mm];
+    if (nr.dot (context.normals[static_cast<std::size_t> (pairs.front ().first)]) < 0.0f)
+      nr = -nr;  // one side for the whole piece, the first seed's
+    if (nm.dot (context.normals[static_cast<std::size_t> (pairs.front ().second)]) < 0.0f)
+      nm = -nm;
+    from.push_back (points[rr]);
+    to.push_back (points[mm]);
+    from.push_back (points[rr] + scale * nr);
+    to.push_back (points[mm] + scale * nm);
+  }
+  Eigen::Affine3f fit = Eigen::Affine3f::Identity ();
+  if (pairs.size () < 3)
+    return fit;
+  Eigen::Vector3f from_mean = Eigen::Vector3f::Zero (), to_mean = Eigen::Vector3f::Zero ();
+  for (std::size_t i = 0; i < from.size (); ++i) {
+    from_mean += from[i];
+    to_mean += to[i];
+  }
+  from_mean /= static_cast<float> (from.size ());
+  to_mean /= static_cast<float> (to.size ());
+  Eigen::Matrix3f covariance = Eigen::Matrix3f::Zero ();
+  for (std::size_t i = 0; i < from.size (); ++i)
+    covariance += (to[i] - to_mean) * (from[i] - from_mean).transpose ();
+  const Eigen::JacobiSVD<Eigen::Matrix3f> svd (covariance, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Vector3f signs = Eigen::Vector3f::Ones ();
+  const float handedness = (svd.matrixU () * svd.matrixV ().transpose ()).determinant ();
+  if ((handedness < 0.0f) != improper)
+    signs.z () = -1.0f;  // the smallest singular direction flips
+  fit.linear () = svd.matrixU () * signs.asDiagonal () * svd.matrixV ().transpose ();
+  fit.translation () = to_mean - fit.linear () * from_mean;
+  return fit;
 }
 
 /** How \a map lays the source on the target, and the best residual shifted by half \a scale
@@ -173,15 +221,28 @@ checkWeakInstances (Context& context)
         // matched seeds leave open (two features: a half turn, two reflections).
         const Eigen::Affine3f matched =
             Eigen::Affine3f (instance.given.cast<float> ()) * Eigen::Affine3f (reference.given.cast<float> ()).inverse ();
+        const std::vector<std::pair<int, int>> pairs = seedPairs (context, reference, instance, given.inverse ());
+        std::vector<int> matched_seeds;
+        for (const auto& pair : pairs)
+          matched_seeds.push_back (pair.first);
+        std::sort (matched_seeds.begin (), matched_seeds.end ());
+        matched_seeds.erase (std::unique (matched_seeds.begin (), matched_seeds.end ()), matched_seeds.end ());
         std::vector<Eigen::Affine3f> motions{Eigen::Affine3f::Identity ()};
-        for (const Eigen::Affine3f& motion :
-             seedAmbiguities (context, matchedSeeds (context, reference, instance, given.inverse ()),
-                              context.allow_reflections, false))
+        for (const Eigen::Affine3f& motion : seedAmbiguities (context, matched_seeds, context.allow_reflections, false))
           motions.push_back (motion);
+        // Starts: the transform, the matcher's, and the seeds' own least-squares fits, proper
+        // and (when allowed) mirrored: a mirrored glyph's bumps matched by a proper motion.
+        std::vector<Eigen::Affine3f> starts{given, matched};
+        if (matched_seeds.size () >= 3) {
+          starts.push_back (fitSeedPairs (context, pairs, scale, false));
+          if (context.allow_reflections)
+            starts.push_back (fitSeedPairs (context, pairs, scale, true));
+        }
         Eigen::Affine3f best = given;
-        for (const Eigen::Affine3f& start : {given, matched})
+        for (const Eigen::Affine3f& start : starts)
           for (const Eigen::Affine3f& motion : motions) {
-            const Eigen::Affine3f aligned = alignCoarseToFine (context, n.source, n.target, start * motion, scale, anchor);
+            // Pairs within a whole seed scale at first (the anchor may move as far).
+            const Eigen::Affine3f aligned = alignCoarseToFine (context, n.source, n.target, start * motion, 2.0f * scale, anchor);
             const Probe q = probe (context, n, aligned, scale, normal);
             if (fits (q) && (!ok || q.fit.residual < p.fit.residual)) {
               ok = true;
