@@ -677,6 +677,61 @@ TEST (SymmetricRegionGrowing, FewFeatureInstancesAreCheckedOnTheData)
   EXPECT_EQ (few.statistics.unverified_instances, 3u);
 }
 
+TEST (SymmetricRegionGrowing, FewFeatureSetOfTwoPiecesIsSplit)
+{
+  // One matched set of eight two-feature instances over two different pieces: four copies of
+  // the L-shaped bump (the reference among them) and four of the box-like bump, whose two
+  // features a match paired with the L's. The reference confirms its own kind only; the four
+  // box-like copies confirm each other and become a set of their own.
+  const std::vector<Eigen::Matrix4d> l_places = {translated (0, 0, 0), translated (1.21, -0.04, 0.03),
+                                                 translated (2.42, 0.05, 0.0), translated (3.6, -0.02, 0.02)};
+  const std::vector<Eigen::Matrix4d> box_places = {translated (0.02, 1.3, 0.0), translated (1.2, 1.27, 0.02),
+                                                   translated (2.45, 1.33, -0.01), translated (3.62, 1.29, 0.01)};
+  const Scene l_scene = piecesScene (lShapedBump (), l_places, kPieceSpacing, 12);
+  const Scene box_scene = piecesScene (symmetricBump (), box_places, kPieceSpacing, 13);
+  Scene scene = l_scene;
+  const int offset = static_cast<int> (l_scene.cloud->size ());
+  *scene.cloud += *box_scene.cloud;
+  *scene.normals += *box_scene.normals;
+  for (pcl_symmetry::Instance instance : box_scene.truth.instance_sets.front ().instances) {
+    instance.id += 4;
+    for (int& p : instance.point_indices)
+      p += offset;
+    scene.truth.instance_sets.front ().instances.push_back (instance);
+  }
+  scene.truth.num_input_points = scene.cloud->size ();
+  const Piece piece = lShapedBump ();
+  const std::vector<Eigen::Vector3d> features = {piece.point (0.15, -0.125), piece.point (-0.22, 0.15)};
+  std::vector<Eigen::Matrix4d> given = l_places;
+  given.insert (given.end (), box_places.begin (), box_places.end ());
+  const SymmetrySet seeds = seedsWithTransforms (scene, given, features);
+
+  pcl_symmetry::RegionGrowingParameters parameters;
+  parameters.method = GrowingMethod::point_wise;
+  const Grown grown = growWithParameters (scene, seeds, parameters);
+  EXPECT_EQ (grown.statistics.split_sets, 1u);
+  EXPECT_EQ (grown.statistics.unverified_instances, 0u);
+  ASSERT_EQ (grown.result.instance_sets.size (), 2u);
+  EXPECT_EQ (grown.result.validate (scene.cloud->size ()), "");
+  const auto ids = [] (const pcl_symmetry::InstanceSet& set) {
+    std::set<int> out;
+    for (const auto& instance : set.instances)
+      out.insert (instance.id);
+    return out;
+  };
+  EXPECT_EQ (ids (grown.result.instance_sets[0]), (std::set<int>{1, 2, 3, 4}));
+  EXPECT_EQ (ids (grown.result.instance_sets[1]), (std::set<int>{5, 6, 7, 8}));
+  EXPECT_NE (grown.result.instance_sets[0].id, grown.result.instance_sets[1].id);
+  // The split set's transforms carry its first copy onto the others.
+  const auto& split = grown.result.instance_sets[1].instances;
+  const auto& box_reference = scene.truth.instance_sets.front ().instances[4].point_indices;
+  for (std::size_t j = 1; j < 4; ++j) {
+    const Eigen::Matrix4d relative = split[j].transform * split[0].transform.inverse ();
+    const Eigen::Matrix4d truth = box_places[j] * box_places[0].inverse ();
+    EXPECT_LT (transformError (scene, box_reference, relative, truth), 0.2 * kPieceSpacing) << "copy " << j;
+  }
+}
+
 TEST (SymmetricRegionGrowing, SeedAlignmentCorrectsAnInaccurateMatch)
 {
   // Copies of the box-like bump (its flanks fix the motion for point-to-plane ICP; the L's

@@ -149,6 +149,51 @@ dropUnsupported (Context& context)
   return dropped;
 }
 
+/** The sets the weak-instance check split off (context sets past \a set_origin): each becomes
+  * a new set of \a symmetry, named after its origin, and its instances move there; \a origin
+  * and \a set_origin follow. */
+void
+moveToSplitSets (const Context& context, std::vector<std::pair<std::size_t, std::size_t>>& origin,
+                 std::vector<std::size_t>& set_origin, SymmetrySet& symmetry)
+{
+  if (set_origin.size () >= context.sets.size ())
+    return;
+  int next_set_id = 0;
+  for (const InstanceSet& set : symmetry.instance_sets)
+    next_set_id = std::max (next_set_id, set.id);
+  std::vector<std::vector<char>> moved (symmetry.instance_sets.size ());
+  for (std::size_t s = 0; s < moved.size (); ++s)
+    moved[s].assign (symmetry.instance_sets[s].instances.size (), 0);
+  for (std::size_t cs = set_origin.size (); cs < context.sets.size (); ++cs) {
+    const std::size_t from = origin[static_cast<std::size_t> (context.sets[cs].members.front ())].first;
+    InstanceSet split;
+    split.id = ++next_set_id;
+    split.name = symmetry.instance_sets[from].name;
+    for (const int k : context.sets[cs].members) {
+      const auto [s, i] = origin[static_cast<std::size_t> (k)];
+      split.instances.push_back (symmetry.instance_sets[s].instances[i]);
+      moved[s][i] = 1;
+      origin[static_cast<std::size_t> (k)] = {symmetry.instance_sets.size (), split.instances.size () - 1};
+    }
+    symmetry.instance_sets.push_back (std::move (split));
+    set_origin.push_back (symmetry.instance_sets.size () - 1);
+  }
+  // Close the gaps the moved instances left, and renumber the origins that pointed past them.
+  std::vector<std::vector<std::size_t>> renumbered (moved.size ());
+  for (std::size_t s = 0; s < moved.size (); ++s) {
+    std::vector<Instance> rest;
+    for (std::size_t i = 0; i < moved[s].size (); ++i) {
+      renumbered[s].push_back (rest.size ());
+      if (!moved[s][i])
+        rest.push_back (std::move (symmetry.instance_sets[s].instances[i]));
+    }
+    symmetry.instance_sets[s].instances = std::move (rest);
+  }
+  for (auto& [s, i] : origin)
+    if (s < moved.size ())
+      i = renumbered[s][i];
+}
+
 } // namespace
 
 GrowingOutput
@@ -229,6 +274,7 @@ growSymmetricRegions (const GrowingInput& input, const SymmetrySet& seeds,
     if (parameters.align_seeds)
       growing_detail::alignSeeds (context);
     context.statistics.unverified_instances = growing_detail::checkWeakInstances (context);
+    moveToSplitSets (context, origin, set_origin, output.symmetry);
     const bool ok = grow (context, progress, 0.0, 0.45);
     const bool dropped = ok && dropUnsupported (context);
     if (ok && parameters.refine_transforms)

@@ -49,6 +49,8 @@ namespace {
 
 constexpr std::size_t kSourcePoints = 1500;
 constexpr std::size_t kTargetPoints = 8000;
+/** ICP of the retries aligns this many of the source points (the verdict uses all). */
+constexpr std::size_t kIcpPoints = 400;
 constexpr float kDefaultRadiusSpacings = 8.0f;
 /** The compared surface: within this many seed scales of the reference's seeds. */
 constexpr float kRadiusScales = 1.5f;
@@ -60,6 +62,8 @@ constexpr double kResidualNoise = 4.0;
 constexpr double kSampling = 0.05;
 /** Shifted by half the seed scale along the surface, it fits at least this many times worse. */
 constexpr double kDistinct = 2.0;
+/** New references tried per set among the instances its reference does not confirm. */
+constexpr int kMaxSplits = 3;
 
 /** The reference's surface near its seeds and the data around an instance's seeds. */
 struct Neighbourhoods
@@ -152,22 +156,145 @@ fitSeedPairs (const Context& context, const std::vector<std::pair<int, int>>& pa
   return fit;
 }
 
-/** How \a map lays the source on the target, and the best residual shifted by half \a scale
-  * along the surface (\a normal: the seeds' mean normal in the source's frame). */
+/** How \a map lays the source on the target (fit), and the best residual shifted by half
+  * \a scale along the surface (\a normal: the seeds' mean normal in the source's frame),
+  * computed only when the fit itself passes (covered and residual within \a max_residual). */
 struct Probe
 {
   DataFit fit;
   double shifted = 0.0;
+  bool passes = false;
 };
 
 Probe
 probe (const Context& context, const Neighbourhoods& n, const Eigen::Affine3f& map, float scale,
-       const Eigen::Vector3f& normal)
+       const Eigen::Vector3f& normal, double max_residual)
 {
   Probe out;
   out.fit = fitToData (context, n.source, n.target, *n.tree, map);
+  if (out.fit.covered < kMinCovered || out.fit.residual > max_residual)
+    return out;
   out.shifted = shiftedResidual (context, n.source, n.target, *n.tree, map, map.linear () * normal, 0.5f * scale);
+  out.passes = out.shifted >= kDistinct * out.fit.residual;
   return out;
+}
+
+/** What the check derives once per reference instance. */
+struct ReferenceFrame
+{
+  int index = 0;
+  float scale = 0.0f;
+  /** The seeds' centre and mean normal (signs aligned with the first seed's). */
+  Eigen::Vector3f anchor = Eigen::Vector3f::Zero ();
+  Eigen::Vector3f normal = Eigen::Vector3f::Zero ();
+};
+
+ReferenceFrame
+frameOf (const Context& context, int r)
+{
+  const auto& points = *context.points;
+  const GrowInstance& reference = context.instances[static_cast<std::size_t> (r)];
+  const float fallback = kDefaultRadiusSpacings * static_cast<float> (context.statistics.spacing);
+  ReferenceFrame frame;
+  frame.index = r;
+  frame.scale = std::max (reference.seed_radius > 0.0f ? reference.seed_radius : fallback,
+                          2.0f * context.tolerances.distance);
+  const Eigen::Vector3f first = context.normals[static_cast<std::size_t> (reference.seeds.front ())];
+  for (const int seed : reference.seeds) {
+    frame.anchor += points[static_cast<std::size_t> (seed)];
+    const Eigen::Vector3f n = context.normals[static_cast<std::size_t> (seed)];
+    frame.normal += n.dot (first) < 0.0f ? -n : n;
+  }
+  frame.anchor /= static_cast<float> (reference.seeds.size ());
+  return frame;
+}
+
+/** Whether instance \a m lies on the data as the reference of \a frame does (see the file
+  * comment), with its transform replaced by the best start's alignment where the given one
+  * fails; \a max_residual: the residual limit. */
+bool
+confirms (Context& context, const ReferenceFrame& frame, int m, double max_residual, bool retries)
+{
+  const GrowInstance& reference = context.instances[static_cast<std::size_t> (frame.index)];
+  GrowInstance& instance = context.instances[static_cast<std::size_t> (m)];
+  if (instance.seeds.empty ())
+    return false;
+  const int r = frame.index;
+  const float scale = frame.scale;
+  const Eigen::Vector3f& anchor = frame.anchor;
+  const Eigen::Vector3f& normal = frame.normal;
+  const Neighbourhoods n = neighbourhoodsOf (context, reference, instance, scale);
+  if (n.source.size () < 10 || n.target.size () < 10)
+    return false;
+  const Eigen::Affine3f given = context.relative (r, m);
+  Probe p = probe (context, n, given, scale, normal, max_residual);
+  bool ok = p.passes;
+  if (!ok && retries) {
+    // ICP here, from the transform and from the matcher's own (the seed alignment looked
+    // farther out, where a neighbour may differ), each also composed with the motions the
+    // matched seeds leave open (two features: a half turn, two reflections).
+    const Eigen::Affine3f matched =
+        Eigen::Affine3f (instance.given.cast<float> ()) * Eigen::Affine3f (reference.given.cast<float> ()).inverse ();
+    const std::vector<std::pair<int, int>> pairs = seedPairs (context, reference, instance, given.inverse ());
+    std::vector<int> matched_seeds;
+    for (const auto& pair : pairs)
+      matched_seeds.push_back (pair.first);
+    std::sort (matched_seeds.begin (), matched_seeds.end ());
+    matched_seeds.erase (std::unique (matched_seeds.begin (), matched_seeds.end ()), matched_seeds.end ());
+    std::vector<Eigen::Affine3f> motions{Eigen::Affine3f::Identity ()};
+    for (const Eigen::Affine3f& motion : seedAmbiguities (context, matched_seeds, context.allow_reflections, false))
+      motions.push_back (motion);
+    // Starts: the transform, the matcher's, and the seeds' own least-squares fits, proper
+    // and (when allowed) mirrored: a mirrored glyph's bumps matched by a proper motion.
+    std::vector<Eigen::Affine3f> starts{given};
+    if (!matched.isApprox (given, 1e-4f))
+      starts.push_back (matched);
+    if (matched_seeds.size () >= 3) {
+      starts.push_back (fitSeedPairs (context, pairs, scale, false));
+      if (context.allow_reflections)
+        starts.push_back (fitSeedPairs (context, pairs, scale, true));
+    }
+    const std::vector<int> icp_source = subsample (n.source, kIcpPoints);
+    Eigen::Affine3f best = given;
+    for (const Eigen::Affine3f& start : starts)
+      for (const Eigen::Affine3f& motion : motions) {
+        // Pairs within a whole seed scale at first (the anchor may move as far).
+        const Eigen::Affine3f aligned = alignCoarseToFine (context, icp_source, n.target, start * motion, 2.0f * scale, anchor);
+        const Probe q = probe (context, n, aligned, scale, normal, max_residual);
+        if (q.passes && (!ok || q.fit.residual < p.fit.residual)) {
+          ok = true;
+          p = q;
+          best = aligned;
+        }
+      }
+    if (ok) {
+      instance.from_urshape = best * reference.from_urshape;
+      updateInverse (instance);
+      instance.refined = true;
+    }
+  }
+  PCL_DEBUG ("[pcl_symmetry::growSymmetricRegions] instance at seed %d (%zu seeds) against seed %d: covered "
+             "%.2f, residual %.3g (at most %.3g), shifted %.3g: %s\n",
+             instance.seeds.front (), instance.seeds.size (), reference.seeds.front (), p.fit.covered,
+             p.fit.residual, max_residual, p.shifted, ok ? "kept" : "dropped");
+  return ok;
+}
+
+/** The members of \a pool that confirm reference \a r, removed from \a pool; \a r first. */
+std::vector<int>
+confirmedGroup (Context& context, int r, std::vector<int>& pool, double max_residual, bool retries)
+{
+  const ReferenceFrame frame = frameOf (context, r);
+  std::vector<char> confirmed (pool.size (), 0);
+  // Each check changes only its own instance's transform.
+#pragma omp parallel for schedule(dynamic, 1) num_threads (context.threads)
+  for (long k = 0; k < static_cast<long> (pool.size ()); ++k)
+    confirmed[static_cast<std::size_t> (k)] = confirms (context, frame, pool[static_cast<std::size_t> (k)], max_residual, retries);
+  std::vector<int> group{r}, rest;
+  for (std::size_t k = 0; k < pool.size (); ++k)
+    (confirmed[k] ? group : rest).push_back (pool[k]);
+  pool = std::move (rest);
+  return group;
 }
 
 } // namespace
@@ -178,103 +305,55 @@ checkWeakInstances (Context& context)
   const int below = context.parameters.verify_below_seeds;
   if (below <= 0)
     return 0;
-  const auto& points = *context.points;
-  const float fallback = kDefaultRadiusSpacings * static_cast<float> (context.statistics.spacing);
   const double noise = context.statistics.noise, spacing = context.statistics.spacing;
   const double max_residual = kResidualNoise * (2.0 * noise * noise + kSampling * kSampling * spacing * spacing);
-  const auto fits = [&] (const Probe& p) {
-    return p.fit.covered >= kMinCovered && p.fit.residual <= max_residual && p.shifted >= kDistinct * p.fit.residual;
-  };
   std::size_t dropped = 0;
+  std::vector<GrowSet> split;
   for (GrowSet& set : context.sets) {
     if (set.members.size () < 2)
       continue;
-    const int r = set.members.front ();
-    const GrowInstance& reference = context.instances[static_cast<std::size_t> (r)];
+    const GrowInstance& reference = context.instances[static_cast<std::size_t> (set.members.front ())];
     if (reference.seeds.empty () || static_cast<int> (reference.seeds.size ()) >= below)
       continue;
-    const float scale = std::max (reference.seed_radius > 0.0f ? reference.seed_radius : fallback,
-                                  2.0f * context.tolerances.distance);
-    Eigen::Vector3f anchor = Eigen::Vector3f::Zero (), normal = Eigen::Vector3f::Zero ();
-    const Eigen::Vector3f first = context.normals[static_cast<std::size_t> (reference.seeds.front ())];
-    for (const int seed : reference.seeds) {
-      anchor += points[static_cast<std::size_t> (seed)];
-      const Eigen::Vector3f n = context.normals[static_cast<std::size_t> (seed)];
-      normal += n.dot (first) < 0.0f ? -n : n;
-    }
-    anchor /= static_cast<float> (reference.seeds.size ());
-    std::vector<int> kept{r};
-    for (std::size_t k = 1; k < set.members.size (); ++k) {
-      const int m = set.members[k];
-      GrowInstance& instance = context.instances[static_cast<std::size_t> (m)];
-      if (instance.seeds.empty ())
-        continue;
-      const Neighbourhoods n = neighbourhoodsOf (context, reference, instance, scale);
-      if (n.source.size () < 10 || n.target.size () < 10)
-        continue;
-      const Eigen::Affine3f given = context.relative (r, m);
-      Probe p = probe (context, n, given, scale, normal);
-      bool ok = fits (p);
-      if (!ok) {
-        // ICP here, from the transform and from the matcher's own (the seed alignment looked
-        // farther out, where a neighbour may differ), each also composed with the motions the
-        // matched seeds leave open (two features: a half turn, two reflections).
-        const Eigen::Affine3f matched =
-            Eigen::Affine3f (instance.given.cast<float> ()) * Eigen::Affine3f (reference.given.cast<float> ()).inverse ();
-        const std::vector<std::pair<int, int>> pairs = seedPairs (context, reference, instance, given.inverse ());
-        std::vector<int> matched_seeds;
-        for (const auto& pair : pairs)
-          matched_seeds.push_back (pair.first);
-        std::sort (matched_seeds.begin (), matched_seeds.end ());
-        matched_seeds.erase (std::unique (matched_seeds.begin (), matched_seeds.end ()), matched_seeds.end ());
-        std::vector<Eigen::Affine3f> motions{Eigen::Affine3f::Identity ()};
-        for (const Eigen::Affine3f& motion : seedAmbiguities (context, matched_seeds, context.allow_reflections, false))
-          motions.push_back (motion);
-        // Starts: the transform, the matcher's, and the seeds' own least-squares fits, proper
-        // and (when allowed) mirrored: a mirrored glyph's bumps matched by a proper motion.
-        std::vector<Eigen::Affine3f> starts{given, matched};
-        if (matched_seeds.size () >= 3) {
-          starts.push_back (fitSeedPairs (context, pairs, scale, false));
-          if (context.allow_reflections)
-            starts.push_back (fitSeedPairs (context, pairs, scale, true));
-        }
-        Eigen::Affine3f best = given;
-        for (const Eigen::Affine3f& start : starts)
-          for (const Eigen::Affine3f& motion : motions) {
-            // Pairs within a whole seed scale at first (the anchor may move as far).
-            const Eigen::Affine3f aligned = alignCoarseToFine (context, n.source, n.target, start * motion, 2.0f * scale, anchor);
-            const Probe q = probe (context, n, aligned, scale, normal);
-            if (fits (q) && (!ok || q.fit.residual < p.fit.residual)) {
-              ok = true;
-              p = q;
-              best = aligned;
-            }
-          }
-        if (ok) {
-          instance.from_urshape = best * reference.from_urshape;
-          updateInverse (instance);
-          instance.refined = true;
-        }
-      }
-      PCL_DEBUG ("[pcl_symmetry::growSymmetricRegions] instance at seed %d (%zu seeds): covered %.2f, "
-                 "residual %.3g (at most %.3g), shifted %.3g: %s\n",
-                 instance.seeds.front (), instance.seeds.size (), p.fit.covered, p.fit.residual, max_residual,
-                 p.shifted, ok ? "kept" : "dropped");
-      if (ok)
-        kept.push_back (m);
-    }
     // As much evidence as the smallest set of well-matched instances: two instances of
     // `below` features each (two-feature instances: four of them).
     const std::size_t needed = std::max<std::size_t> (
         2, (2 * static_cast<std::size_t> (below) + reference.seeds.size () - 1) / reference.seeds.size ());
+    std::vector<int> pool (set.members.begin () + 1, set.members.end ());
+    std::vector<int> kept = confirmedGroup (context, set.members.front (), pool, max_residual, true);
     if (kept.size () < needed)
       kept.clear ();
-    dropped += set.members.size () - kept.size ();
-    for (const int member : set.members)
-      context.instances[static_cast<std::size_t> (member)].active =
-          std::find (kept.begin (), kept.end (), member) != kept.end ();
+    // A match of few features may gather copies of different pieces that share two features
+    // (like bumps on different glyphs): those the reference does not confirm may confirm each
+    // other, and become sets of their own.
+    for (int round = 0; round < kMaxSplits && pool.size () >= needed; ++round) {
+      const int r = pool.front ();
+      pool.erase (pool.begin ());
+      if (context.instances[static_cast<std::size_t> (r)].seeds.empty ())
+        continue;
+      GrowSet group;
+      group.members = confirmedGroup (context, r, pool, max_residual, true);
+      if (group.members.size () >= needed)
+        split.push_back (std::move (group));
+    }
+    std::vector<char> keep (context.instances.size (), 0);
+    for (const int member : kept)
+      keep[static_cast<std::size_t> (member)] = 1;
+    for (const GrowSet& group : split)
+      for (const int member : group.members)
+        keep[static_cast<std::size_t> (member)] = 1;
+    for (const int member : set.members) {
+      context.instances[static_cast<std::size_t> (member)].active = keep[static_cast<std::size_t> (member)] != 0;
+      dropped += keep[static_cast<std::size_t> (member)] ? 0 : 1;
+    }
     set.members = std::move (kept);
   }
+  for (GrowSet& group : split) {
+    for (const int member : group.members)
+      context.instances[static_cast<std::size_t> (member)].set = static_cast<int> (context.sets.size ());
+    context.sets.push_back (std::move (group));
+  }
+  context.statistics.split_sets += split.size ();
   return dropped;
 }
 

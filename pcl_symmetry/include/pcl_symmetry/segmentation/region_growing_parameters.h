@@ -168,6 +168,9 @@ struct PCL_SYMMETRY_EXPORT GrowingStatistics
   /** Instances of few seeds dropped because the data around them does not confirm them
     * (RegionGrowingParameters::verify_below_seeds). */
   std::size_t unverified_instances = 0;
+  /** Sets the check split off a set of few-seed instances: copies its reference does not
+    * confirm, which confirm each other (each a set of its own in the result). */
+  std::size_t split_sets = 0;
   /** Instances the set completion added. */
   std::size_t completed_instances = 0;
 };
