@@ -268,6 +268,60 @@ inHole (const Eigen::Vector3d& u)
   return std::abs (u.y ()) < 1e-9 && std::hypot (u.x () - 0.4, u.z () - 0.55) < 0.15;
 }
 
+/** Distance from \a u to the union of \a rects. */
+double
+distanceToRects (const std::vector<Rect>& rects, const Eigen::Vector3d& u)
+{
+  double best = std::numeric_limits<double>::infinity ();
+  for (const Rect& r : rects) {
+    Eigen::Vector3d q = u.cwiseMax (r.lo).cwiseMin (r.hi);
+    q[r.axis] = r.c;
+    best = std::min (best, (u - q).norm ());
+  }
+  return best;
+}
+
+/** A window frame corner, as the facade's (metres): the frame front y = 0 (x from 0 to 0.3),
+  * stepped 1.3 cm forward for x > 0.15 (riser x = 0.15), and the reveal x = 0 going 8 cm back
+  * (y from 0 to 0.08): a convex right-angle edge and a step, 50 cm tall. */
+const std::vector<Rect>&
+frameCorner ()
+{
+  static const std::vector<Rect> rects{
+      {1, 0.0, {0.0, 0.0, 0.0}, {0.15, 0.0, 0.5}},        // front
+      {1, -0.013, {0.15, -0.013, 0.0}, {0.3, -0.013, 0.5}}, // front, stepped forward
+      {0, 0.15, {0.15, -0.013, 0.0}, {0.15, 0.0, 0.5}},   // riser of the step
+      {0, 0.0, {0.0, 0.0, 0.0}, {0.0, 0.08, 0.5}}};       // reveal
+  return rects;
+}
+
+/** Samples of \a rects on a jittered grid of \a step (one sample anywhere in each cell), with
+  * Gaussian noise \a noise along the normal; \a keep (u) says which to keep. */
+template <typename Keep>
+std::vector<Eigen::Vector3d>
+noisySamples (const std::vector<Rect>& rects, double step, double noise, std::mt19937& random,
+              Keep keep)
+{
+  std::normal_distribution<double> gauss (0.0, noise);
+  std::uniform_real_distribution<double> unit (0.0, 1.0);
+  std::vector<Eigen::Vector3d> samples;
+  for (const Rect& r : rects) {
+    const int a = (r.axis + 1) % 3, b = (r.axis + 2) % 3;
+    const int na = std::max (1, static_cast<int> (std::round ((r.hi[a] - r.lo[a]) / step)));
+    const int nb = std::max (1, static_cast<int> (std::round ((r.hi[b] - r.lo[b]) / step)));
+    for (int i = 0; i < na; ++i)
+      for (int k = 0; k < nb; ++k) {
+        Eigen::Vector3d u;
+        u[r.axis] = r.c + gauss (random);
+        u[a] = r.lo[a] + (i + unit (random)) * (r.hi[a] - r.lo[a]) / na;
+        u[b] = r.lo[b] + (k + unit (random)) * (r.hi[b] - r.lo[b]) / nb;
+        if (keep (u))
+          samples.push_back (u);
+      }
+  }
+  return samples;
+}
+
 } // namespace
 
 TEST (CoOccurrence, CountsInstancesWithinRadius)
@@ -360,6 +414,117 @@ TEST (SymmetricReconstruction, FillsACutHole)
       EXPECT_NE (result.instance_ids[i], 0u);
     }
   EXPECT_EQ (flagged, result.num_new);
+}
+
+TEST (SurfaceProjection, APointNearAnEdgeStaysOnItsOwnSparseFace)
+{
+  // The kept points within 7 cm of a point of the reveal of window_a on the generated facade at
+  // 250k points (bench_reconstruction; urshape frame shifted by (-2.2, -0.12, -4.45), rounded
+  // to 0.1 mm): the reveal x = 0 (y < 0, seen at a grazing angle: sparse, little noise along
+  // its normal) and the frame front y = 0 (x > 0) meet in a convex edge. The query, 1.1 mm
+  // off the reveal and 1.8 cm from the edge, has points of both faces among its 16 nearest:
+  // both first starts fitted a bevel between the faces, and the point went 1.16 cm into it.
+  const std::vector<Eigen::Vector3f> points{
+      {-0.0006f, -0.0719f, -0.0078f},
+      {0.0011f, -0.0183f, 0.0033f},
+      {0.0241f, -0.0015f, 0.0041f},
+      {-0.0002f, -0.0726f, 0.0218f},
+      {0.0f, -0.0164f, 0.0339f},
+      {0.0215f, 0.0031f, 0.0354f},
+      {0.0578f, -0.0036f, 0.0295f},
+      {0.0004f, -0.0171f, 0.0637f},
+      {0.0251f, -0.0033f, 0.0636f},
+      {-0.0004f, -0.0487f, -0.0039f},
+      {0.0146f, 0.0005f, 0.0085f},
+      {0.0407f, -0.001f, 0.0066f},
+      {0.0657f, 0.002f, 0.0059f},
+      {0.0004f, -0.0521f, 0.0221f},
+      {0.0154f, -0.0033f, 0.0345f},
+      {0.0408f, -0.0019f, 0.0334f},
+      {-0.0003f, -0.0492f, 0.0499f},
+      {0.014f, 0.0035f, 0.0635f},
+      {0.0209f, -0.0007f, 0.0246f},
+      {0.0461f, 0.0006f, 0.026f},
+      {0.0209f, -0.0001f, 0.0516f},
+      {0.046f, -0.0001f, 0.0526f},
+      {-0.0008f, -0.0716f, 0.0213f},
+      {0.0016f, -0.0576f, 0.0397f},
+      {0.0212f, 0.002f, 0.0609f}};
+  const auto distance_to_corner = [] (const Eigen::Vector3f& p) {
+    const double reveal = std::hypot (p.x (), std::max (0.0f, p.y ()));
+    const double front = std::hypot (p.y (), std::min (0.0f, p.x ()));
+    return std::min (reveal, front);
+  };
+  const double noise = 0.0023; // the bench's estimate for window_a at 250k points
+  const pcl_symmetry::PointKdTree tree (points);
+  pcl_symmetry::SurfaceProjectionOptions options;
+  options.radius = 0.055; // 2 x the input spacing
+  options.residual_scale = 2.5 * noise;
+  const Eigen::Vector3f& query = points[1];
+  ASSERT_LT (distance_to_corner (query), 0.0015);
+  const auto samples = pcl_symmetry::projectOntoSurface (tree, {query}, options);
+  ASSERT_TRUE (samples[0].valid);
+  EXPECT_LE (distance_to_corner (samples[0].point), 3.0 * noise)
+      << samples[0].point.transpose ();
+  EXPECT_LT (std::abs (samples[0].point.x ()), 3.0 * noise) << "on the reveal";
+}
+
+TEST (SymmetricReconstruction, FillPutsNoPointBetweenTheFacesOfAnEdgeOrAStep)
+{
+  // 8 instances of the frame corner (2.75 cm spacing, 3 mm noise), each missing a different
+  // 12 cm band of height: the fill takes it from the others, and no new point may lie between
+  // the faces (farther than 3 x the noise from the true surface).
+  constexpr double kSpacing = 0.0275;
+  constexpr int kCorners = 8;
+  std::mt19937 random (5);
+  Synthetic scene;
+  pcl_symmetry::InstanceSet set;
+  set.id = 1;
+  set.name = "corner";
+  const auto in_band = [] (int j, const Eigen::Vector3d& u) {
+    const double low = 0.05 + 0.04 * j;
+    return u.z () >= low && u.z () < low + 0.12;
+  };
+  for (int j = 0; j < kCorners; ++j) {
+    pcl_symmetry::Instance instance;
+    instance.id = j + 1;
+    instance.transform = Eigen::Matrix4d::Identity ();
+    instance.transform (0, 3) = 0.6 * j;
+    for (const Eigen::Vector3d& u :
+         noisySamples (frameCorner (), kSpacing, kNoise, random,
+                       [&] (const Eigen::Vector3d& v) { return !in_band (j, v); })) {
+      pcl::PointNormal point;
+      point.getVector3fMap () = (u + instance.transform.topRightCorner<3, 1> ()).cast<float> ();
+      point.normal_x = point.normal_y = point.normal_z = std::numeric_limits<float>::quiet_NaN ();
+      instance.point_indices.push_back (static_cast<int> (scene.cloud->size ()));
+      scene.cloud->push_back (point);
+    }
+    instance.num_points = instance.point_indices.size ();
+    set.instances.push_back (instance);
+  }
+  scene.cloud->width = static_cast<std::uint32_t> (scene.cloud->size ());
+  scene.cloud->height = 1;
+  scene.symmetry.instance_sets.push_back (set);
+  scene.symmetry.num_input_points = scene.cloud->size ();
+
+  const auto result = reconstruct (scene, ReconstructionMode::fill, -1.0);
+  ASSERT_TRUE (result.success);
+  double worst = 0.0;
+  std::size_t fresh = 0;
+  for (int j = 0; j < kCorners; ++j) {
+    const auto& instance = result.symmetry.instance_sets[0].instances[static_cast<std::size_t> (j)];
+    for (int i : instance.point_indices) {
+      if (!result.is_new[static_cast<std::size_t> (i)])
+        continue;
+      const Eigen::Vector3d u = (*result.cloud)[static_cast<std::size_t> (i)].getVector3fMap ().cast<double> () -
+                                instance.transform.topRightCorner<3, 1> ();
+      worst = std::max (worst, distanceToRects (frameCorner (), u));
+      ++fresh;
+    }
+  }
+  // The bands (about 12 / 50 of each instance) came back.
+  EXPECT_GE (fresh, static_cast<std::size_t> (kCorners) * 30);
+  EXPECT_LE (worst, 3.0 * kNoise) << fresh << " new points";
 }
 
 TEST (SymmetricReconstruction, UntouchedPointsStayBitIdentical)

@@ -27,10 +27,11 @@ struct PCL_SYMMETRY_FILTERS_EXPORT SurfaceProjectionOptions
     * multiplied by exp (-(r / sigma_r)^2), r = distance to the current plane, so points of
     * another face (beyond an edge) stop pulling the fit. About 2.5 x the noise. */
   double residual_scale = 0.0;
-  /** Reweighting iterations (>= 0; 0 = plain MLS). */
+  /** Reweighting iterations (>= 0; 0 = plain MLS), at most: a fit stops once its plane moves
+    * by less than 1 % of residual_scale within the radius. */
   int iterations = 3;
-  /** The first plane is fitted to this many nearest points (>= 3): small enough to stay on one
-    * face near an edge. */
+  /** The second start is the plane of this many nearest points (>= 3): small enough to stay
+    * on one face near an edge in a dense neighbourhood. */
   int initial_neighbours = 16;
 };
 
@@ -52,10 +53,26 @@ struct PCL_SYMMETRY_FILTERS_EXPORT SurfaceSample
 /** \brief Project every query onto the MLS surface of the points of \a tree.
   *
   * Per query q: the neighbours within options.radius (at least options.min_neighbours nearest);
-  * a plane through the options.initial_neighbours nearest; options.iterations reweighted plane
-  * fits (MLS weight times the residual weight above); then, with the final weights, a height
-  * field of options.polynomial_order over that plane; q goes to the height field above its
-  * foot point, the normal is the height field's.
+  * two starts, the MLS plane of all of them and the plane of the options.initial_neighbours
+  * nearest, each refined by options.iterations reweighted plane fits (MLS weight times the
+  * residual weight above); the plane keeping more weight wins. Then, with its final weights, a
+  * height field of options.polynomial_order over that plane; q goes to the height field above
+  * its foot point, the normal is the height field's. When q is one of the tree's points, it
+  * counts for no plane's weight (it would vote for a plane through itself).
+  *
+  * Neighbourhoods of more than one sheet: when the winning plane keeps less than 3/4 of the
+  * MLS weight (one noisy sheet keeps about 0.87 at sigma_r = 2.5 sigma) or q lies more than
+  * sigma_r from it, the neighbourhood spans an edge or a step (or q is off the sheet), and
+  * both starts can be a bevel across the edge that the reweighting does not leave: in a sparse
+  * neighbourhood the nearest points of a query near an edge lie on both faces. Then 4 more
+  * starts, small patches (a quarter of the neighbourhood) around points spread by farthest
+  * point sampling from q, each refined to convergence (at most 20 fits). The sheet keeping the
+  * most weight is the dominant one; when q is not within sigma_r of it, q goes to another
+  * sheet that keeps it only if that sheet has at least 3 points of its own (points the sheets
+  * keeping more weight do not explain: a bevel or a plane tilted through an off-sheet q has
+  * none), else onto the dominant sheet as its outlier. The height field of such a
+  * neighbourhood leaves q itself out (the quadratic would bend to q's own offset), and falls
+  * back to the plane when it is more than sigma_r off the plane at q.
   *
   * \param[in] tree the surface samples (metres); at least 3 points
   * \param[in] queries the points to project (metres, same frame)

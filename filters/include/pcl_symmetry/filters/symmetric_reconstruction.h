@@ -88,7 +88,8 @@ struct ReconstructionResult
   *     keeps every point);
   *  3. the kept points are projected onto their common surface with a robust quadratic MLS
   *     (projectOntoSurface (): a height field of degree 2 over a plane fitted with residual
-  *     reweighting so that edges stay sharp), radius = the search radius;
+  *     reweighting so that edges stay sharp; near an edge or a step, the plane of the point's
+  *     own face, not a bevel between the faces), radius = the search radius;
   *  4. superres and fill: the projected points are resampled on a voxel grid of the target
   *     spacing (one point per occupied cell: its centroid, projected again); cells whose fit
   *     residual exceeds 3 x the set's noise are left out;
