@@ -64,6 +64,9 @@ constexpr double kSampling = 0.05;
 constexpr double kDistinct = 2.0;
 /** New references tried per set among the instances its reference does not confirm. */
 constexpr int kMaxSplits = 3;
+/** Members checked against a reference before the rest, which are checked only when one of
+  * these confirms it. */
+constexpr std::size_t kFirstChecks = 8;
 
 /** The reference's surface near its seeds and the data around an instance's seeds. */
 struct Neighbourhoods
@@ -286,10 +289,20 @@ confirmedGroup (Context& context, int r, std::vector<int>& pool, double max_resi
 {
   const ReferenceFrame frame = frameOf (context, r);
   std::vector<char> confirmed (pool.size (), 0);
+  // The first kFirstChecks members, then the rest only if one of them confirmed: a reference
+  // that none of them confirms leads no set (and junk sets of many members cost no more).
   // Each check changes only its own instance's transform.
+  const auto check = [&] (std::size_t from, std::size_t to) {
 #pragma omp parallel for schedule(dynamic, 1) num_threads (context.threads)
-  for (long k = 0; k < static_cast<long> (pool.size ()); ++k)
-    confirmed[static_cast<std::size_t> (k)] = confirms (context, frame, pool[static_cast<std::size_t> (k)], max_residual, retries);
+    for (long k = static_cast<long> (from); k < static_cast<long> (to); ++k)
+      confirmed[static_cast<std::size_t> (k)] = confirms (context, frame, pool[static_cast<std::size_t> (k)], max_residual, retries);
+  };
+  const std::size_t first = std::min (pool.size (), kFirstChecks);
+  check (0, first);
+  if (std::find (confirmed.begin (), confirmed.begin () + static_cast<std::ptrdiff_t> (first), 1) ==
+      confirmed.begin () + static_cast<std::ptrdiff_t> (first))
+    return {r};  // pool unchanged
+  check (first, pool.size ());
   std::vector<int> group{r}, rest;
   for (std::size_t k = 0; k < pool.size (); ++k)
     (confirmed[k] ? group : rest).push_back (pool[k]);
