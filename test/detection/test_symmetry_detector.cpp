@@ -69,6 +69,21 @@ detect (const Case& c, int threads = 2, std::uint32_t seed = 1)
   return detector.detect (c.scan);
 }
 
+/** The true label (instance id) holding most of \a instance's points, and how many; (0, 0)
+  * when none of them is in a true instance. */
+std::pair<std::uint32_t, std::size_t>
+majorityLabel (const std::vector<std::uint32_t>& truth_labels, const pcl_symmetry::Instance& instance)
+{
+  std::map<std::uint32_t, std::size_t> count;
+  for (const int p : instance.point_indices)
+    ++count[truth_labels[static_cast<std::size_t> (p)]];
+  std::pair<std::uint32_t, std::size_t> best (0, 0);
+  for (const auto& k : count)
+    if (k.first != 0 && k.second > best.second)
+      best = k;
+  return best;
+}
+
 pcl_symmetry::EvaluationResult
 score (const Case& c, const DetectionResult& r, const std::string& name)
 {
@@ -90,16 +105,7 @@ score (const Case& c, const DetectionResult& r, const std::string& name)
   for (const auto& set : r.symmetry.instance_sets) {
     std::cout << "  set " << set.id << ":";
     for (const auto& instance : set.instances) {
-      std::map<std::uint32_t, std::size_t> count;
-      for (const int p : instance.point_indices)
-        ++count[truth_labels[static_cast<std::size_t> (p)]];
-      std::uint32_t best = 0;
-      std::size_t most = 0;
-      for (const auto& k : count)
-        if (k.first != 0 && k.second > most) {
-          most = k.second;
-          best = k.first;
-        }
+      const auto [best, most] = majorityLabel (truth_labels, instance);
       std::cout << " [" << instance.point_indices.size () << (instance.isReflection () ? " m" : "") << " -> t"
                 << best << " " << most << "]";
     }
@@ -128,16 +134,7 @@ relativeHandedness (const Case& c, const DetectionResult& r)
 {
   const auto truth_labels = c.truth.labels (c.points.size ());
   const auto trueInstance = [&] (const pcl_symmetry::Instance& instance) -> const pcl_symmetry::Instance* {
-    std::map<std::uint32_t, std::size_t> count;
-    for (const int p : instance.point_indices)
-      ++count[truth_labels[static_cast<std::size_t> (p)]];
-    std::uint32_t best = 0;
-    std::size_t most = 0;
-    for (const auto& k : count)
-      if (k.first != 0 && k.second > most) {
-        most = k.second;
-        best = k.first;
-      }
+    const std::uint32_t best = majorityLabel (truth_labels, instance).first;
     return best == 0 ? nullptr : c.truth.findInstance (static_cast<int> (best));
   };
   std::size_t right = 0, all = 0;
