@@ -212,9 +212,44 @@ frameOf (const Context& context, int r)
   return frame;
 }
 
+/** The starts of the retries (see the file comment): \a given, the matcher's transform when
+  * it differs, and with three or more matched seeds their least-squares fits, proper and
+  * (when allowed) mirrored, each composed with the motions the matched seeds leave roughly
+  * open (the identity first). */
+std::vector<Eigen::Affine3f>
+retryStarts (const Context& context, const GrowInstance& reference, const GrowInstance& instance,
+             const Eigen::Affine3f& given, float scale)
+{
+  const Eigen::Affine3f matched =
+      Eigen::Affine3f (instance.given.cast<float> ()) * Eigen::Affine3f (reference.given.cast<float> ()).inverse ();
+  const std::vector<std::pair<int, int>> pairs = seedPairs (context, reference, instance, given.inverse ());
+  std::vector<int> matched_seeds;
+  for (const auto& pair : pairs)
+    matched_seeds.push_back (pair.first);
+  std::sort (matched_seeds.begin (), matched_seeds.end ());
+  matched_seeds.erase (std::unique (matched_seeds.begin (), matched_seeds.end ()), matched_seeds.end ());
+  std::vector<Eigen::Affine3f> motions{Eigen::Affine3f::Identity ()};
+  for (const Eigen::Affine3f& motion : seedAmbiguities (context, matched_seeds, context.allow_reflections, false))
+    motions.push_back (motion);
+  std::vector<Eigen::Affine3f> bases{given};
+  if (!matched.isApprox (given, 1e-4f))
+    bases.push_back (matched);
+  if (matched_seeds.size () >= 3) {
+    bases.push_back (fitSeedPairs (context, pairs, scale, false));
+    if (context.allow_reflections)
+      bases.push_back (fitSeedPairs (context, pairs, scale, true));
+  }
+  std::vector<Eigen::Affine3f> starts;
+  for (const Eigen::Affine3f& base : bases)
+    for (const Eigen::Affine3f& motion : motions)
+      starts.push_back (base * motion);
+  return starts;
+}
+
 /** Whether instance \a m lies on the data as the reference of \a frame does (see the file
-  * comment), with its transform replaced by the best start's alignment where the given one
-  * fails; \a max_residual: the residual limit. */
+  * comment). Where the given transform fails and \a retries, ICP from each of retryStarts ();
+  * the passing alignment of least residual becomes the instance's transform. \a max_residual:
+  * the residual limit. */
 bool
 confirms (Context& context, const ReferenceFrame& frame, int m, double max_residual, bool retries)
 {
@@ -222,54 +257,26 @@ confirms (Context& context, const ReferenceFrame& frame, int m, double max_resid
   GrowInstance& instance = context.instances[static_cast<std::size_t> (m)];
   if (instance.seeds.empty ())
     return false;
-  const int r = frame.index;
-  const float scale = frame.scale;
-  const Eigen::Vector3f& anchor = frame.anchor;
-  const Eigen::Vector3f& normal = frame.normal;
-  const Neighbourhoods n = neighbourhoodsOf (context, reference, instance, scale);
+  const Neighbourhoods n = neighbourhoodsOf (context, reference, instance, frame.scale);
   if (n.source.size () < 10 || n.target.size () < 10)
     return false;
-  const Eigen::Affine3f given = context.relative (r, m);
-  Probe p = probe (context, n, given, scale, normal, max_residual);
+  const Eigen::Affine3f given = context.relative (frame.index, m);
+  Probe p = probe (context, n, given, frame.scale, frame.normal, max_residual);
   bool ok = p.passes;
   if (!ok && retries) {
-    // ICP here, from the transform and from the matcher's own (the seed alignment looked
-    // farther out, where a neighbour may differ), each also composed with the motions the
-    // matched seeds leave open (two features: a half turn, two reflections).
-    const Eigen::Affine3f matched =
-        Eigen::Affine3f (instance.given.cast<float> ()) * Eigen::Affine3f (reference.given.cast<float> ()).inverse ();
-    const std::vector<std::pair<int, int>> pairs = seedPairs (context, reference, instance, given.inverse ());
-    std::vector<int> matched_seeds;
-    for (const auto& pair : pairs)
-      matched_seeds.push_back (pair.first);
-    std::sort (matched_seeds.begin (), matched_seeds.end ());
-    matched_seeds.erase (std::unique (matched_seeds.begin (), matched_seeds.end ()), matched_seeds.end ());
-    std::vector<Eigen::Affine3f> motions{Eigen::Affine3f::Identity ()};
-    for (const Eigen::Affine3f& motion : seedAmbiguities (context, matched_seeds, context.allow_reflections, false))
-      motions.push_back (motion);
-    // Starts: the transform, the matcher's, and the seeds' own least-squares fits, proper
-    // and (when allowed) mirrored: a mirrored glyph's bumps matched by a proper motion.
-    std::vector<Eigen::Affine3f> starts{given};
-    if (!matched.isApprox (given, 1e-4f))
-      starts.push_back (matched);
-    if (matched_seeds.size () >= 3) {
-      starts.push_back (fitSeedPairs (context, pairs, scale, false));
-      if (context.allow_reflections)
-        starts.push_back (fitSeedPairs (context, pairs, scale, true));
-    }
     const std::vector<int> icp_source = subsample (n.source, kIcpPoints);
     Eigen::Affine3f best = given;
-    for (const Eigen::Affine3f& start : starts)
-      for (const Eigen::Affine3f& motion : motions) {
-        // Pairs within a whole seed scale at first (the anchor may move as far).
-        const Eigen::Affine3f aligned = alignCoarseToFine (context, icp_source, n.target, start * motion, 2.0f * scale, anchor);
-        const Probe q = probe (context, n, aligned, scale, normal, max_residual);
-        if (q.passes && (!ok || q.fit.residual < p.fit.residual)) {
-          ok = true;
-          p = q;
-          best = aligned;
-        }
+    for (const Eigen::Affine3f& start : retryStarts (context, reference, instance, given, frame.scale)) {
+      // Pairs within a whole seed scale at first (the anchor may move as far).
+      const Eigen::Affine3f aligned =
+          alignCoarseToFine (context, icp_source, n.target, start, 2.0f * frame.scale, frame.anchor);
+      const Probe q = probe (context, n, aligned, frame.scale, frame.normal, max_residual);
+      if (q.passes && (!ok || q.fit.residual < p.fit.residual)) {
+        ok = true;
+        p = q;
+        best = aligned;
       }
+    }
     if (ok) {
       instance.from_urshape = best * reference.from_urshape;
       updateInverse (instance);
