@@ -314,8 +314,9 @@ SymmetryDetector::detect (const Scan& scan) const
     if (graph->numNodes () > 0)
       matcher.match (matched);
     result.matching = matcher.getResult ();
-    // The second pass: among the features no instance took, instances of fewer features
-    // (a glyph with two keypoints), which the growing verifies on the data around them.
+    // The second pass: outside the first pass's patterns, instances of fewer features (a
+    // glyph with two keypoints), which the growing checks on the data around them
+    // (growing.verify_below_seeds).
     if (weak_pass && graph->numNodes () > 0) {
       FeatureGraphMatcher weak;
       configure (weak, p.matching.weak_min_features);
