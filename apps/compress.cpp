@@ -1,7 +1,7 @@
 /** \file compress.cpp  pcl_symmetry_compress: store a scan by its symmetry (thesis ch. 2.9.3).
   *
   *   pcl_symmetry_compress INPUT --symmetry SYMMETRY.json --output OUT.psym [--tolerance T]
-  *                         [--urshape merged|first] [--encoding int16|int32|float32|float64]
+  *                         [--urshape reconstructed|merged|first] [--encoding int16|int32|float32|float64]
   *
   * reads INPUT (readScan) and its symmetry set (symmetry.json with "points", or with the
   * labels.pcd beside it, as pcl_symmetry_detect and pcl_symmetry_generate write them), and
@@ -36,19 +36,6 @@ namespace fs = std::filesystem;
 namespace {
 
 const char* const kAppName = "pcl_symmetry_compress";
-
-/** The size of \a cloud written by pcl::io::savePCDFileBinary: header plus packed fields. */
-template <typename PointT>
-std::size_t
-binaryPcdSize (const pcl::PointCloud<PointT>& cloud)
-{
-  std::size_t point_bytes = 0;
-  for (const pcl::PCLPointField& field : pcl::getFields<PointT> ())
-    if (field.name != "_")
-      point_bytes += pcl::getFieldSize (field.datatype) * field.count;
-  const std::string header = pcl::PCDWriter::generateHeader<PointT> (cloud) + "DATA binary\n";
-  return header.size () + point_bytes * cloud.size ();
-}
 
 template <typename PointT>
 int
@@ -109,12 +96,14 @@ compressAs (const std::string& input, const pcl_symmetry::Scan& scan,
   std::cout << "Decompressed and measured ";
   timer.done (restored.cloud->size ());
 
-  const std::size_t pcd_size = binaryPcdSize (*cloud);
+  const std::size_t pcd_size = pcl_symmetry::binaryPcdSize (*cloud);
   const std::size_t psym_size = static_cast<std::size_t> (fs::file_size (output));
   std::printf ("Sizes: input as binary PCD %zu bytes, .psym %zu bytes, ratio %.2f\n", pcd_size,
                psym_size, static_cast<double> (pcd_size) / static_cast<double> (psym_size));
-  std::printf ("Covered points: %zu of %zu, replaced by %zu points\n", result.num_covered,
-               cloud->size (), restored.cloud->size () - restored.num_uncovered);
+  std::printf ("Covered points: %zu of %zu, replaced by %zu points (%zu instance points the "
+               "urshape does not represent kept verbatim)\n", result.num_covered,
+               cloud->size (), restored.cloud->size () - restored.num_uncovered,
+               result.num_unrepresented);
   std::printf ("Reconstruction error (nearest-point distance, m): each covered input point to "
                "its instance's restored points: RMS %.6g, max %.6g; restored to input: RMS "
                "%.6g, max %.6g\n",
@@ -133,7 +122,7 @@ main (int argc, char** argv)
                "once plus a transform per instance, the points no instance covers verbatim. "
                "Writes a .psym file (docs/psym_format.md); pcl_symmetry_decompress reads it.",
                kAppName};
-  std::string input, symmetry_path, output, mode_name = "merged", encoding_name = "int16";
+  std::string input, symmetry_path, output, mode_name = "reconstructed", encoding_name = "int16";
   double tolerance = 0.0;
   cli.add_option ("INPUT", input, "Scan: .pcd, .ply, .xyz/.txt/.asc/.pts, .obj, .off, .stl")
       ->required ();
@@ -146,9 +135,10 @@ main (int argc, char** argv)
                   "of it); default: the median spacing of the covered points")
       ->check (pcl_symmetry::apps::finitePositive ());
   cli.add_option ("--urshape", mode_name,
-                  "merged: all instances merged on the tolerance grid (default); first: the "
-                  "first instance's points")
-      ->check (CLI::IsMember ({"merged", "first"}));
+                  "reconstructed: the set's symmetry-based reconstruction, resampled at the "
+                  "tolerance (default); merged: all instances merged on the tolerance grid; "
+                  "first: the first instance's points")
+      ->check (CLI::IsMember ({"reconstructed", "merged", "first"}));
   cli.add_option ("--encoding", encoding_name,
                   "Urshape coordinates: int16 (default; quantised, widened when needed), int32, "
                   "float32, float64")
@@ -168,9 +158,11 @@ main (int argc, char** argv)
               << symmetry_path << ")\nRead ";
     timer.done (scan.cloud->size ());
 
-    const pcl_symmetry::UrshapeMode mode = mode_name == "first"
-                                               ? pcl_symmetry::UrshapeMode::first_instance
-                                               : pcl_symmetry::UrshapeMode::merged;
+    const std::map<std::string, pcl_symmetry::UrshapeMode> modes = {
+        {"reconstructed", pcl_symmetry::UrshapeMode::reconstructed},
+        {"merged", pcl_symmetry::UrshapeMode::merged},
+        {"first", pcl_symmetry::UrshapeMode::first_instance}};
+    const pcl_symmetry::UrshapeMode mode = modes.at (mode_name);
     const std::map<std::string, pcl_symmetry::PsymEncoding> encodings = {
         {"int16", pcl_symmetry::PsymEncoding::int16},
         {"int32", pcl_symmetry::PsymEncoding::int32},

@@ -11,10 +11,11 @@ set(PCL_SYMMETRY_BENCH_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PAT
   "Default --data directory of bench_feature_quality (the real scans)")
 
 # The helpers both binaries share: clouds, perturbation, normals, PCL baselines, metrics, memory.
-add_library(pcl_symmetry_bench_common STATIC bench_common.cpp)
+add_library(pcl_symmetry_bench_common STATIC bench_common.cpp labelled_symmetry.cpp)
 target_include_directories(pcl_symmetry_bench_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pcl_symmetry_bench_common PUBLIC
-  pcl_symmetry::pcl_symmetry pcl_features pcl_keypoints pcl_filters pcl_search pcl_kdtree)
+  pcl_symmetry::pcl_symmetry pcl_features pcl_keypoints pcl_filters pcl_search pcl_kdtree
+  pcl_registration)
 target_compile_definitions(pcl_symmetry_bench_common PUBLIC
   PCL_SYMMETRY_BENCH_DATA_DIR="${PCL_SYMMETRY_BENCH_DATA_DIR}")
 pcl_symmetry_set_warnings(pcl_symmetry_bench_common)
@@ -69,4 +70,14 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_reconstruction.cpp AND TARGET pcl_sy
   target_link_libraries(bench_reconstruction PRIVATE pcl_symmetry_bench_common
     pcl_symmetry::filters)
   pcl_symmetry_set_warnings(bench_reconstruction)
+endif()
+
+# Issue #6: symmetry-based compression (SymmetryCompressor, .psym) against binary PCD, with the
+# reconstruction error against the generator's true surface, for the true and the detected
+# symmetry of generated facades, and on the real scans.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_compression.cpp AND TARGET pcl_symmetry_filters)
+  add_executable(bench_compression bench_compression.cpp)
+  target_link_libraries(bench_compression PRIVATE pcl_symmetry_bench_common
+    pcl_symmetry::filters)
+  pcl_symmetry_set_warnings(bench_compression)
 endif()

@@ -158,6 +158,29 @@ loadScan (const std::string& path)
   return finitePoints (*readScan (path).cloud);
 }
 
+pcl_symmetry::Scan
+scanWithoutNormals (const Cloud& xyz, const std::string& name)
+{
+  pcl_symmetry::Scan scan;
+  scan.path = name;
+  scan.cloud->reserve (xyz.size ());
+  const float nan = std::numeric_limits<float>::quiet_NaN ();
+  for (const pcl::PointXYZ& p : xyz) {
+    pcl::PointXYZRGBNormal q;
+    q.x = p.x;
+    q.y = p.y;
+    q.z = p.z;
+    q.normal_x = q.normal_y = q.normal_z = nan;
+    q.curvature = nan;
+    q.r = q.g = q.b = 0;
+    q.a = 255;
+    scan.cloud->push_back (q);
+  }
+  scan.cloud->is_dense = true;
+  scan.has_normals = false;
+  return scan;
+}
+
 std::vector<ScanFile>
 realScanFiles ()
 {

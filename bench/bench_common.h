@@ -5,6 +5,7 @@
   * stage and PCL's baselines behind one call each, the metrics and peak-memory probes.
   * Definitions of every metric: bench/README.md. */
 
+#include <pcl_symmetry/io/scan.h>
 #include <pcl_symmetry/point_types.h>
 
 #include <Eigen/Geometry>
@@ -42,6 +43,11 @@ generatedFacade (std::size_t num_points, std::uint32_t seed = 1);
 /** Read a scan with readScan() and keep its finite points as x y z. */
 Cloud::Ptr
 loadScan (const std::string& path);
+
+/** A Scan of \a xyz as a user's scan would be: x y z only, no normals (has_normals false,
+  * normals NaN), so the detector estimates them. */
+pcl_symmetry::Scan
+scanWithoutNormals (const Cloud& xyz, const std::string& name);
 
 /** A real scan of the benchmark. */
 struct ScanFile

@@ -106,30 +106,6 @@ parse (int argc, char** argv)
   return o;
 }
 
-/** A Scan of \a xyz as a user's scan would be: x y z only, no normals. */
-pcl_symmetry::Scan
-scanWithoutNormals (const Cloud& xyz, const std::string& name)
-{
-  pcl_symmetry::Scan scan;
-  scan.path = name;
-  scan.cloud->reserve (xyz.size ());
-  const float nan = std::numeric_limits<float>::quiet_NaN ();
-  for (const pcl::PointXYZ& p : xyz) {
-    pcl::PointXYZRGBNormal q;
-    q.x = p.x;
-    q.y = p.y;
-    q.z = p.z;
-    q.normal_x = q.normal_y = q.normal_z = nan;
-    q.curvature = nan;
-    q.r = q.g = q.b = 0;
-    q.a = 255;
-    scan.cloud->push_back (q);
-  }
-  scan.cloud->is_dense = true;
-  scan.has_normals = false;
-  return scan;
-}
-
 double
 medianOf (std::vector<double> values)
 {

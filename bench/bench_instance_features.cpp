@@ -112,23 +112,6 @@ sceneKind (const std::string& name, pcl_symmetry::GenerateOptions& generate)
   throw std::invalid_argument ("unknown scene " + name + " (see --help)");
 }
 
-pcl_symmetry::Scan
-scanWithoutNormals (const pcl_symmetry::GeneratedScene& scene)
-{
-  pcl_symmetry::Scan scan;
-  const float nan = std::numeric_limits<float>::quiet_NaN ();
-  for (const pcl::PointNormal& p : *scene.cloud) {
-    pcl::PointXYZRGBNormal q;
-    q.x = p.x;
-    q.y = p.y;
-    q.z = p.z;
-    q.normal_x = q.normal_y = q.normal_z = q.curvature = nan;
-    scan.cloud->push_back (q);
-  }
-  scan.has_normals = false;
-  return scan;
-}
-
 /** A keypoint with the true instance it lies in. */
 struct Feature
 {
@@ -179,7 +162,8 @@ run (const std::string& name, std::uint32_t seed, const Options& o)
   parameters.seed = seed;
   pcl_symmetry::SymmetryDetector detector;
   detector.setParameters (parameters);
-  const pcl_symmetry::DetectionResult result = detector.detect (scanWithoutNormals (scene));
+  const pcl_symmetry::DetectionResult result = detector.detect (
+      pcl_symmetry::bench::scanWithoutNormals (pcl_symmetry::toXYZ (*scene.cloud), "generated scene"));
   const double octaves = parameters.matching.scale_tolerance;
 
   // Point -> (set, instance) of the truth.

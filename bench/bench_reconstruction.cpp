@@ -19,7 +19,8 @@
   *    distance to the true surface against 3 x the noise, and where the far ones are;
   *  - superres: median spacing of the top-floor windows before and after, against the
   *    best-sampled instance's input spacing.
-  * Real scans (NUIST facades, CGAL building; the detector's symmetry set): instances, density
+  * Real scans (NUIST facades, CGAL building; the detector's symmetry set and, for the NUIST
+  * scans, their labelled windows and doors with ICP transforms): instances, density
   * (median spacing per instance before / after superres) and coverage (share of the
   * superres urshape of each instance with a point of that instance within 2 s0, before and
   * after fill), plus times.
@@ -27,6 +28,8 @@
   *   bench_reconstruction [--scenes facade_250k,facade_1m,nuist_building_1,nuist_building_2,
   *                         cgal_building] [--data DIR] [--threads N]
   */
+
+#include "labelled_symmetry.h"
 
 #define PCL_NO_PRECOMPILE
 #include <pcl/surface/mls.h>
@@ -455,26 +458,10 @@ generatedScene (std::size_t num_points, bool variants)
                dense.spacing, superres_rms, best, worst_after <= 1.05 * best ? "PASS" : "MISS", ms);
 }
 
+/** Density and coverage of a real scan reconstructed by \a symmetry (no true surface). */
 void
-realScene (const std::string& name, const std::string& path)
+realMeasures (const Cloud::Ptr& cloud, const pcl_symmetry::SymmetrySet& symmetry)
 {
-  std::printf ("\n## %s (%s), detector's symmetry set\n\n", name.c_str (), path.c_str ());
-  if (!std::filesystem::exists (path)) {
-    std::printf ("missing, skipped\n");
-    return;
-  }
-  const pcl_symmetry::Scan scan = pcl_symmetry::readScan (path);
-  auto start = Clock::now ();
-  const pcl_symmetry::DetectionResult detection = pcl_symmetry::SymmetryDetector ().detect (scan);
-  const double detect_ms = msSince (start);
-  const pcl_symmetry::SymmetrySet& symmetry = detection.symmetry;
-  std::printf ("%zu points, detection %.0f ms: %zu sets, %zu instances, %zu points covered\n",
-               scan.cloud->size (), detect_ms, symmetry.instance_sets.size (),
-               symmetry.numInstances (), detection.points_covered);
-  if (symmetry.numInstances () == 0)
-    return;
-  Cloud::Ptr cloud (new Cloud);
-  pcl::copyPointCloud (*scan.cloud, *cloud);
   double denoise_ms = 0.0, fill_ms = 0.0, superres_ms = 0.0;
   const auto denoised = run (cloud, symmetry, pcl_symmetry::ReconstructionMode::denoise, denoise_ms);
   const auto filled = run (cloud, symmetry, pcl_symmetry::ReconstructionMode::fill, fill_ms);
@@ -524,6 +511,36 @@ realScene (const std::string& name, const std::string& path)
                100.0 * coverage_after.quantile (0.0), filled.num_new, fill_ms);
 }
 
+
+/** A real scan: reconstructed by the detector's symmetry set, and when \a labelled, by its
+  * labelled windows and doors with ICP transforms (labelledSymmetry ()). */
+void
+realScene (const std::string& name, const std::string& path, bool labelled)
+{
+  std::printf ("\n## %s (%s)\n\n", name.c_str (), path.c_str ());
+  if (!std::filesystem::exists (path)) {
+    std::printf ("missing, skipped\n");
+    return;
+  }
+  const pcl_symmetry::Scan scan = pcl_symmetry::readScan (path);
+  Cloud::Ptr cloud (new Cloud);
+  pcl::copyPointCloud (*scan.cloud, *cloud);
+  auto start = Clock::now ();
+  const pcl_symmetry::DetectionResult detection = pcl_symmetry::SymmetryDetector ().detect (scan);
+  const double detect_ms = msSince (start);
+  const pcl_symmetry::SymmetrySet& symmetry = detection.symmetry;
+  std::printf ("%zu points. Detector's symmetry set (%.0f ms): %zu sets, %zu instances, %zu "
+               "points covered\n\n", scan.cloud->size (), detect_ms, symmetry.instance_sets.size (),
+               symmetry.numInstances (), detection.points_covered);
+  if (symmetry.numInstances () > 0)
+    realMeasures (cloud, symmetry);
+  if (!labelled)
+    return;
+  const pcl_symmetry::SymmetrySet windows = pcl_symmetry::bench::labelledWindowsAndDoors (scan);
+  if (windows.numInstances () > 0)
+    realMeasures (cloud, windows);
+}
+
 } // namespace
 
 int
@@ -562,11 +579,11 @@ main (int argc, char** argv)
     else if (scene == "facade_1m")
       generatedScene (1000000, false);
     else if (scene == "nuist_building_1")
-      realScene (scene, data + "/facades/building_1_facade_1_labelled.xyz");
+      realScene (scene, data + "/facades/building_1_facade_1_labelled.xyz", true);
     else if (scene == "nuist_building_2")
-      realScene (scene, data + "/facades/building_2_facade_1_labelled.xyz");
+      realScene (scene, data + "/facades/building_2_facade_1_labelled.xyz", true);
     else if (scene == "cgal_building")
-      realScene (scene, data + "/facades/cgal_building.ply");
+      realScene (scene, data + "/facades/cgal_building.ply", false);
     else
       std::fprintf (stderr, "bench_reconstruction: unknown scene %s, skipped\n", scene.c_str ());
     std::fflush (stdout);

@@ -24,6 +24,16 @@ target_include_directories(pcl_symmetry_filters PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # Boost.CRC (header only) is used in the sources; Boost::headers comes with pcl_symmetry.
 target_link_libraries(pcl_symmetry_filters PUBLIC pcl_symmetry::pcl_symmetry)
+
+# liblzma (xz) codes the section payloads of .psym 2.0 (psym_coding.cpp); private: nothing of
+# it is in our headers. CMake's FindLibLZMA defines LibLZMA::LibLZMA.
+find_package(LibLZMA 5.2)
+if(NOT TARGET LibLZMA::LibLZMA)
+  message(FATAL_ERROR "liblzma (>= 5.2, headers and library) not found: pcl_symmetry_filters "
+                      "needs it for the .psym format. On Debian / Ubuntu: apt-get install "
+                      "liblzma-dev (scripts/install_deps.sh installs every dependency).")
+endif()
+target_link_libraries(pcl_symmetry_filters PRIVATE LibLZMA::LibLZMA)
 pcl_symmetry_set_warnings(pcl_symmetry_filters)
 
 install(TARGETS pcl_symmetry_filters EXPORT pcl_symmetryTargets

@@ -40,7 +40,8 @@ add_library(pcl_symmetry_parsers STATIC
   ${_lib}/image/png_reader.cpp
   ${_lib}/image/jpeg_reader.cpp
   ${_lib}/image/png_writer.cpp
-  ${PROJECT_SOURCE_DIR}/filters/src/psym_format.cpp)
+  ${PROJECT_SOURCE_DIR}/filters/src/psym_format.cpp
+  ${PROJECT_SOURCE_DIR}/filters/src/psym_coding.cpp)
 target_include_directories(pcl_symmetry_parsers PUBLIC
   ${PROJECT_SOURCE_DIR}/pcl_symmetry/include
   ${PROJECT_BINARY_DIR}/pcl_symmetry/include
@@ -52,9 +53,11 @@ target_include_directories(pcl_symmetry_parsers SYSTEM PUBLIC ${PCL_INCLUDE_DIRS
 # them are).
 find_package(PNG REQUIRED)
 find_package(JPEG REQUIRED)
+# The .psym 2.0 payloads are xz streams (filters/src/psym_coding.cpp): liblzma, uninstrumented.
+find_package(LibLZMA 5.2 REQUIRED)
 target_link_libraries(pcl_symmetry_parsers
   PUBLIC pcl_common pcl_io Eigen3::Eigen Boost::headers
-  PRIVATE nlohmann_json::nlohmann_json PNG::PNG JPEG::JPEG)
+  PRIVATE nlohmann_json::nlohmann_json PNG::PNG JPEG::JPEG LibLZMA::LibLZMA)
 target_compile_options(pcl_symmetry_parsers PRIVATE -fsanitize=fuzzer-no-link)
 pcl_symmetry_sanitize(pcl_symmetry_parsers)
 pcl_symmetry_set_warnings(pcl_symmetry_parsers)

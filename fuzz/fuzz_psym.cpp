@@ -1,10 +1,12 @@
-/* libFuzzer harness: decodePsym (), the .psym reader (readPsymFile () reads the file and calls
- * it). Every section carries a CRC32, so random mutations would almost never get past the
- * checksums: the harness first rewrites the header's and each section's CRC to match the
- * mutated bytes, so that the fuzzer explores what follows (the checksum checks themselves are
- * unit-tested in test/filters/test_psym_format.cpp). A file the reader accepts must survive a
- * round trip: encodePsym () of it decodes to data that encodes to the same bytes.
- * Seeds: fuzz/corpus/psym/. */
+/* libFuzzer harness: decodePsym (), the .psym reader of formats 1.0 and 2.0 (readPsymFile ()
+ * reads the file and calls it), with 2.0's codec headers, xz decoder and pre-filter. Every
+ * section carries a CRC32, so random mutations would almost never get past the checksums: the
+ * harness first rewrites the header's and each section's CRC to match the mutated bytes, so
+ * that the fuzzer explores what follows (the checksum checks themselves are unit-tested in
+ * test/filters/test_psym_format.cpp). A file the reader accepts must survive a round trip:
+ * encodePsym () of it (2.0) decodes to data that encodes to the same bytes, and so does its
+ * 1.0 encoding when it has no instance extents (EXTN, 2.0 only). Seeds: fuzz/corpus/psym/
+ * (1.0 and 2.0 files, the 2.0 ones named *_v2). */
 
 #include "fuzz_support.h"
 
@@ -12,6 +14,7 @@
 
 #include <boost/crc.hpp>
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <stdexcept>
@@ -82,6 +85,16 @@ LLVMFuzzerTestOneInput (const std::uint8_t* data, std::size_t size)
         pcl_symmetry::encodePsym (pcl_symmetry::decodePsym (written, "written"));
     if (again != written)
       pcl_symmetry::fuzz::fail (".psym round trip changes the bytes");
+    // 1.0 has no instance extents (EXTN): only files without them have a 1.0 encoding.
+    const bool extents = std::any_of (decoded.instances.begin (), decoded.instances.end (),
+                                      [] (const pcl_symmetry::PsymInstance& instance) {
+                                        return !instance.restore.empty () || !instance.verbatim.empty ();
+                                      });
+    if (!extents) {
+      const std::string plain = pcl_symmetry::encodePsym (decoded, 1);
+      if (pcl_symmetry::encodePsym (pcl_symmetry::decodePsym (plain, "written as 1.0")) != written)
+        pcl_symmetry::fuzz::fail (".psym 1.0 and 2.0 encodings of one file differ in content");
+    }
   }
   catch (const std::exception& e)
   {

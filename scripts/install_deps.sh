@@ -9,6 +9,8 @@ packages=(
   nlohmann-json3-dev libnanoflann-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
   # Image reading and writing (pcl_symmetry/src/image): libpng and libjpeg(-turbo)
   libpng-dev libjpeg-dev
+  # The .psym format's entropy coder (filters/src/psym_coding.cpp): xz
+  liblzma-dev
   xvfb xauth
   # Clang and its sanitizer / libFuzzer runtimes: scripts/run_sanitized_tests.sh, run_fuzzers.sh
   clang libclang-rt-14-dev

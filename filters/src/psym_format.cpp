@@ -3,6 +3,7 @@
 
 #include <pcl_symmetry/common/errors.h>
 #include <pcl_symmetry/common/symmetry_set.h>
+#include <pcl_symmetry/filters/psym_coding.h>
 #include <pcl_symmetry/filters/psym_format.h>
 #include <pcl_symmetry/io/atomic_file.h>
 
@@ -13,10 +14,13 @@
 #include <cstring>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 #include <sys/stat.h>
+#include <utility>
+#include <vector>
 
 namespace pcl_symmetry {
 
@@ -33,6 +37,12 @@ const char kTagTransforms[4] = {'X', 'F', 'R', 'M'};
 const char kTagUncovered[4] = {'U', 'N', 'C', 'V'};
 const char kTagUrshapeColors[4] = {'U', 'C', 'O', 'L'};
 const char kTagUncoveredColors[4] = {'P', 'C', 'O', 'L'};
+// 2.0: zero bytes a writer adds to respect kPsymDecodedBytesPerFileByte; readers skip it.
+const char kTagPadding[4] = {'P', 'A', 'D', 'S'};
+// 2.0: which urshape points each instance gets back, and its verbatim points.
+const char kTagExtents[4] = {'E', 'X', 'T', 'N'};
+/** An EXTN record without its restore bits and verbatim indices: id, flags, reserved, count. */
+constexpr std::size_t kExtentRecordMinSize = 4 + 1 + 3 + 8;
 
 std::uint32_t
 crc32 (const char* data, std::size_t size)
@@ -298,8 +308,12 @@ snapToEncoding (PsymUrshape& urshape)
 }
 
 std::string
-encodePsym (const PsymData& data)
+encodePsym (const PsymData& data, std::uint16_t version_major)
 {
+  if (version_major != 1 && version_major != 2)
+    throw std::invalid_argument ("version_major: " + std::to_string (version_major) +
+                                 ", expected 1 or 2");
+  const bool coded = version_major >= 2;
   // Consistency first: nothing is written for data that would not read back.
   const std::size_t num_uncovered = data.numUncovered ();
   if (data.uncovered_xyz.size () % 3 != 0)
@@ -337,30 +351,46 @@ encodePsym (const PsymData& data)
       throw std::invalid_argument (field + ".instance_id: " +
                                    std::to_string (instance.instance_id) + " is 0 or used twice");
   }
+  // Instance extents (2.0): restore flags per urshape point, verbatim points ascending, each
+  // uncovered point in at most one instance.
+  std::map<std::uint32_t, std::size_t> urshape_size;
+  for (const PsymUrshape& urshape : data.urshapes)
+    urshape_size[urshape.set_id] = urshape.points.size ();
+  bool has_extents = false;
+  std::vector<char> verbatim_taken;
+  for (std::size_t i = 0; i < data.instances.size (); ++i) {
+    const PsymInstance& instance = data.instances[i];
+    const std::string field = fieldName ("instances", i);
+    if (!instance.restore.empty () && instance.restore.size () != urshape_size[instance.set_id])
+      throw std::invalid_argument (field + ".restore: " + std::to_string (instance.restore.size ()) +
+                                   " flags for an urshape of " +
+                                   std::to_string (urshape_size[instance.set_id]) + " points");
+    for (std::size_t k = 0; k < instance.verbatim.size (); ++k) {
+      const std::uint64_t v = instance.verbatim[k];
+      if (v >= num_uncovered || (k > 0 && v <= instance.verbatim[k - 1]))
+        throw std::invalid_argument (field + ".verbatim[" + std::to_string (k) + "]: " +
+                                     std::to_string (v) + " is not an uncovered point above the "
+                                     "previous one (" + std::to_string (num_uncovered) +
+                                     " uncovered points)");
+      if (verbatim_taken.empty ())
+        verbatim_taken.assign (num_uncovered, 0);
+      if (verbatim_taken[static_cast<std::size_t> (v)])
+        throw std::invalid_argument (field + ".verbatim[" + std::to_string (k) + "]: " +
+                                     std::to_string (v) + " belongs to another instance too");
+      verbatim_taken[static_cast<std::size_t> (v)] = 1;
+    }
+    has_extents = has_extents || !instance.restore.empty () || !instance.verbatim.empty ();
+  }
+  if (has_extents && !coded)
+    throw std::invalid_argument ("instances: restore flags or verbatim points need format 2.0 "
+                                 "(1.0 restores every urshape point into every instance)");
 
-  std::string bytes;
-  ByteWriter out (bytes);
-  // Header.
-  out.bytes (kPsymMagic, sizeof kPsymMagic);
-  out.u16 (kPsymVersionMajor);
-  out.u16 (kPsymVersionMinor);
-  out.u32 (kHeaderSize);
-  out.u32 (data.has_color ? kFlagColor : 0u);
-  out.u32 (data.has_color ? 5u : 3u);
-  out.u32 (static_cast<std::uint32_t> (data.urshapes.size ()));
-  out.u32 (static_cast<std::uint32_t> (data.instances.size ()));
-  out.u64 (num_urshape_points);
-  out.u64 (num_uncovered);
-  out.u64 (data.num_input_points);
-  for (int d = 0; d < 3; ++d)
-    out.f64 (data.offset[d]);
-  out.f64 (data.unit_in_metres);
-  out.u32 (0u);
-  out.u32 (crc32 (bytes.data (), bytes.size ()));
-
-  // URSH: the urshapes.
+  // The sections' payloads first (the header counts them): URSH, the urshapes.
+  std::vector<std::pair<const char*, std::string>> sections;
   std::string payload;
   ByteWriter section (payload);
+  std::string points;
+  ByteWriter point (points);
   for (std::size_t s = 0; s < data.urshapes.size (); ++s) {
     const PsymUrshape& urshape = data.urshapes[s];
     section.u32 (urshape.set_id);
@@ -379,15 +409,16 @@ encodePsym (const PsymData& data)
     const double limit = urshape.encoding == PsymEncoding::int16
                              ? 32767.0
                              : static_cast<double> (std::numeric_limits<std::int32_t>::max ());
+    points.clear ();
     for (const Eigen::Vector3d& p : urshape.points)
       for (int d = 0; d < 3; ++d) {
         const double relative = p[d] - urshape.origin[d];
         switch (urshape.encoding) {
         case PsymEncoding::float32:
-          section.f32 (static_cast<float> (relative));
+          point.f32 (static_cast<float> (relative));
           break;
         case PsymEncoding::float64:
-          section.f64 (relative);
+          point.f64 (relative);
           break;
         case PsymEncoding::int16:
         case PsymEncoding::int32: {
@@ -397,15 +428,19 @@ encodePsym (const PsymData& data)
                                          std::to_string (p[d]) + " does not fit " +
                                          toString (urshape.encoding));
           if (urshape.encoding == PsymEncoding::int16)
-            section.u16 (static_cast<std::uint16_t> (static_cast<std::int16_t> (k)));
+            point.u16 (static_cast<std::uint16_t> (static_cast<std::int16_t> (k)));
           else
-            section.u32 (static_cast<std::uint32_t> (static_cast<std::int32_t> (k)));
+            point.u32 (static_cast<std::uint32_t> (static_cast<std::int32_t> (k)));
           break;
         }
         }
       }
+    // 2.0: the points go through the pre-filter (neighbours are close in an urshape too).
+    payload += coded ? prefilterTriples (points.data (), urshape.points.size (),
+                                         encodingWidth (urshape.encoding))
+                     : points;
   }
-  writeSection (out, bytes, kTagUrshapes, payload);
+  sections.emplace_back (kTagUrshapes, std::move (payload));
 
   // XFRM: the instances.
   payload.clear ();
@@ -417,23 +452,92 @@ encodePsym (const PsymData& data)
       for (int c = 0; c < 4; ++c)
         section.f64 (instance.transform (r, c));
   }
-  writeSection (out, bytes, kTagTransforms, payload);
+  sections.emplace_back (kTagTransforms, std::move (payload));
 
-  // UNCV: the uncovered points, their float32 bits as they are.
+  // UNCV: the uncovered points, their float32 bits as they are (2.0: pre-filtered, which
+  // keeps every bit).
   payload.clear ();
   for (const float v : data.uncovered_xyz)
     section.f32 (v);
-  writeSection (out, bytes, kTagUncovered, payload);
+  if (coded)
+    payload = prefilterTriples (payload.data (), num_uncovered, 4);
+  sections.emplace_back (kTagUncovered, std::move (payload));
 
   if (data.has_color) {
     payload.clear ();
     for (const PsymUrshape& urshape : data.urshapes)
       section.bytes (reinterpret_cast<const char*> (urshape.rgb.data ()), urshape.rgb.size ());
-    writeSection (out, bytes, kTagUrshapeColors, payload);
-    payload.assign (reinterpret_cast<const char*> (data.uncovered_rgb.data ()),
-                    data.uncovered_rgb.size ());
-    writeSection (out, bytes, kTagUncoveredColors, payload);
+    sections.emplace_back (kTagUrshapeColors, std::move (payload));
+    sections.emplace_back (kTagUncoveredColors,
+                           std::string (reinterpret_cast<const char*> (data.uncovered_rgb.data ()),
+                                        data.uncovered_rgb.size ()));
   }
+
+  if (has_extents) {
+    // EXTN: per instance, in XFRM order: id, flags (bit 0: restore bits follow), 3 reserved
+    // bytes, the number of verbatim points, the restore bits (LSB first, one per urshape
+    // point), the verbatim indices as differences (the first from 0, then from the previous).
+    payload.clear ();
+    for (const PsymInstance& instance : data.instances) {
+      section.u32 (instance.instance_id);
+      section.u8 (instance.restore.empty () ? 0 : 1);
+      section.u8 (0);
+      section.u16 (0);
+      section.u64 (instance.verbatim.size ());
+      for (std::size_t j = 0; j < instance.restore.size (); j += 8) {
+        std::uint8_t bits = 0;
+        for (std::size_t b = 0; b < 8 && j + b < instance.restore.size (); ++b)
+          bits |= static_cast<std::uint8_t> ((instance.restore[j + b] != 0 ? 1u : 0u) << b);
+        section.u8 (bits);
+      }
+      std::uint64_t previous = 0;
+      for (const std::uint64_t v : instance.verbatim) {
+        section.u64 (v - previous);
+        previous = v;
+      }
+    }
+    sections.emplace_back (kTagExtents, std::move (payload));
+  }
+
+  if (coded) {
+    // Every payload behind its codec header; a file must not decode to more than
+    // kPsymDecodedBytesPerFileByte times its size after the header: pad it when it would.
+    std::uint64_t decoded = 0, stored = 0;
+    for (auto& [tag, content] : sections) {
+      decoded += content.size ();
+      content = encodePsymPayload (content);
+      stored += kSectionOverhead + content.size ();
+    }
+    const std::uint64_t per_byte = kPsymDecodedBytesPerFileByte;
+    const std::uint64_t least = (decoded + per_byte - 1) / per_byte;
+    if (least > stored) {
+      // The padding section's own tag, length and CRC count too.
+      const std::uint64_t zeros =
+          least - stored > kSectionOverhead ? least - stored - kSectionOverhead : 0;
+      sections.emplace_back (kTagPadding, std::string (static_cast<std::size_t> (zeros), '\0'));
+    }
+  }
+
+  std::string bytes;
+  ByteWriter out (bytes);
+  out.bytes (kPsymMagic, sizeof kPsymMagic);
+  out.u16 (version_major);
+  out.u16 (kPsymVersionMinor);
+  out.u32 (kHeaderSize);
+  out.u32 (data.has_color ? kFlagColor : 0u);
+  out.u32 (static_cast<std::uint32_t> (sections.size ()));
+  out.u32 (static_cast<std::uint32_t> (data.urshapes.size ()));
+  out.u32 (static_cast<std::uint32_t> (data.instances.size ()));
+  out.u64 (num_urshape_points);
+  out.u64 (num_uncovered);
+  out.u64 (data.num_input_points);
+  for (int d = 0; d < 3; ++d)
+    out.f64 (data.offset[d]);
+  out.f64 (data.unit_in_metres);
+  out.u32 (0u);
+  out.u32 (crc32 (bytes.data (), bytes.size ()));
+  for (const auto& [tag, content] : sections)
+    writeSection (out, bytes, tag, content);
   return bytes;
 }
 
@@ -454,7 +558,7 @@ public:
     ByteReader file (bytes_.data (), bytes_.size ());
     file.take (header_size_);
     bool seen_urshapes = false, seen_transforms = false, seen_uncovered = false;
-    bool seen_urshape_colors = false, seen_uncovered_colors = false;
+    bool seen_urshape_colors = false, seen_uncovered_colors = false, seen_extents = false;
     for (std::uint32_t n = 1; n <= num_sections_; ++n) {
       section_ = "section " + std::to_string (n);
       const std::size_t start = file.position ();
@@ -472,38 +576,38 @@ public:
       const std::uint32_t stored = file.u32 ();
       if (crc32 (bytes_.data () + start, 12 + static_cast<std::size_t> (length)) != stored)
         fail ("checksum mismatch in " + section_);
-      ByteReader reader (payload, static_cast<std::size_t> (length));
       const auto is = [tag] (const char* known) { return std::memcmp (tag, known, 4) == 0; };
-      const auto once = [this] (bool& seen) {
-        if (seen)
-          fail (section_ + ": appears twice");
-        seen = true;
-      };
-      if (is (kTagUrshapes)) {
-        once (seen_urshapes);
-        parseUrshapes (reader);
-      }
-      else if (is (kTagTransforms)) {
-        once (seen_transforms);
-        parseTransforms (reader);
-      }
-      else if (is (kTagUncovered)) {
-        once (seen_uncovered);
-        parseUncovered (reader);
-      }
-      else if (is (kTagUrshapeColors)) {
-        once (seen_urshape_colors);
-        if (!seen_urshapes)
-          fail (section_ + ": comes before the URSH section");
-        parseUrshapeColors (reader);
-      }
-      else if (is (kTagUncoveredColors)) {
-        once (seen_uncovered_colors);
-        parseUncoveredColors (reader);
-      }
-      // Sections of later minor versions are skipped: their checksum was checked above.
-      else
+      bool* const seen = is (kTagUrshapes)          ? &seen_urshapes
+                         : is (kTagTransforms)      ? &seen_transforms
+                         : is (kTagUncovered)       ? &seen_uncovered
+                         : is (kTagUrshapeColors)   ? &seen_urshape_colors
+                         : is (kTagUncoveredColors) ? &seen_uncovered_colors
+                         : is (kTagExtents) && coded_ ? &seen_extents
+                                                    : nullptr;
+      // Sections of later minor versions (and 2.0's padding) are skipped: their checksum was
+      // checked above.
+      if (seen == nullptr)
         continue;
+      if (*seen)
+        fail (section_ + ": appears twice");
+      *seen = true;
+      if (is (kTagUrshapeColors) && !seen_urshapes)
+        fail (section_ + ": comes before the URSH section");
+      if (is (kTagExtents) && !(seen_urshapes && seen_transforms && seen_uncovered))
+        fail (section_ + ": comes before the URSH, XFRM and UNCV sections");
+      ByteReader reader = sectionContent (tag, payload, static_cast<std::size_t> (length));
+      if (is (kTagUrshapes))
+        parseUrshapes (reader);
+      else if (is (kTagTransforms))
+        parseTransforms (reader);
+      else if (is (kTagUncovered))
+        parseUncovered (reader);
+      else if (is (kTagUrshapeColors))
+        parseUrshapeColors (reader);
+      else if (is (kTagExtents))
+        parseExtents (reader);
+      else
+        parseUncoveredColors (reader);
       if (reader.left () != 0)
         fail (section_ + ": " + std::to_string (reader.left ()) +
               " bytes left over after its content");
@@ -543,10 +647,10 @@ private:
     header.take (sizeof kPsymMagic);
     const std::uint16_t major = header.u16 ();
     const std::uint16_t minor = header.u16 ();
-    if (major != kPsymVersionMajor)
+    if (major != 1 && major != 2)
       fail ("unsupported format version " + std::to_string (major) + "." +
-            std::to_string (minor) + " (this reader reads " +
-            std::to_string (kPsymVersionMajor) + ".x)");
+            std::to_string (minor) + " (this reader reads 1.x and 2.x)");
+    coded_ = major == 2;
     header_size_ = header.u32 ();
     if (header_size_ < kHeaderSize)
       fail ("header size " + std::to_string (header_size_) + " is below the " +
@@ -575,24 +679,119 @@ private:
     if (!(std::isfinite (data_.unit_in_metres) && data_.unit_in_metres >= 0.0))
       fail ("header: unit_in_metres must be finite and >= 0");
 
-    // Counts against the file size, before anything is allocated: the least each needs.
+    // Counts against the file size, before anything is allocated: the least each needs. 1.x
+    // stores the content as it is; 2.x codes it, and decodes at most
+    // kPsymDecodedBytesPerFileByte bytes a byte of file.
     const std::uint64_t budget = bytes_.size () - header_size_;
-    std::uint64_t need = 0, part = 0;
-    const auto add = [&] (std::uint64_t count, std::uint64_t size) {
-      if (!fits (count, size, budget, part) || part > budget - need)
+    const std::uint64_t max = std::numeric_limits<std::uint64_t>::max ();
+    decoding_budget_ = !coded_ ? budget
+                       : budget > max / kPsymDecodedBytesPerFileByte
+                           ? max
+                           : budget * kPsymDecodedBytesPerFileByte;
+    std::uint64_t framing = 0, least_content = 0, part = 0;
+    const auto add = [&part] (std::uint64_t& total, std::uint64_t count, std::uint64_t size,
+                              std::uint64_t budget) {
+      if (!fits (count, size, budget, part) || part > budget - total)
         return false;
-      need += part;
+      total += part;
       return true;
     };
     const std::uint64_t color = data_.has_color ? 3 : 0;
-    if (!add (num_sections_, kSectionOverhead) || !add (num_sets_, kUrshapeRecordMinSize) ||
-        !add (num_urshape_points_, 3 * 2 + color) || !add (num_instances_, kInstanceRecordSize) ||
-        !add (num_uncovered_, 3 * 4 + color))
+    if (!add (framing, num_sections_, kSectionOverhead, budget) ||
+        !add (least_content, num_sets_, kUrshapeRecordMinSize, decoding_budget_) ||
+        !add (least_content, num_urshape_points_, 3 * 2 + color, decoding_budget_) ||
+        !add (least_content, num_instances_, kInstanceRecordSize, decoding_budget_) ||
+        !add (least_content, num_uncovered_, 3 * 4 + color, decoding_budget_) ||
+        (!coded_ && framing > budget - least_content))
       fail ("header counts do not fit the file size (" + std::to_string (num_sections_) +
             " sections, " + std::to_string (num_sets_) + " sets, " +
             std::to_string (num_urshape_points_) + " urshape points, " +
             std::to_string (num_instances_) + " instances, " + std::to_string (num_uncovered_) +
             " uncovered points in a file of " + std::to_string (bytes_.size ()) + " bytes)");
+  }
+
+  /** The content of the section \a tag whose payload is \a payload (\a length bytes): the
+    * payload itself in 1.x; in 2.x, its decoding, once the length its codec header declares
+    * has been checked against the header's counts and the file's decoding budget. */
+  ByteReader
+  sectionContent (const char* tag, const char* payload, std::size_t length)
+  {
+    if (!coded_)
+      return ByteReader (payload, length);
+    PsymCodedPayload coded;
+    try {
+      coded = readPsymPayloadHeader (payload, length);
+    }
+    catch (const std::runtime_error& e) {
+      fail (section_ + ": " + e.what ());
+    }
+    std::uint64_t least = 0, most = 0;
+    rawLengths (tag, least, most);
+    if (coded.raw_length < least || coded.raw_length > most)
+      fail (section_ + ": the codec header says " + std::to_string (coded.raw_length) +
+            " raw bytes, the header's counts give " +
+            (least == most ? std::to_string (least)
+                           : std::to_string (least) + " to " + std::to_string (most)));
+    if (coded.raw_length > decoding_budget_ - decoded_)
+      fail (section_ + ": the codec header says " + std::to_string (coded.raw_length) +
+            " raw bytes, more than the " + std::to_string (decoding_budget_ - decoded_) +
+            " left of the file's decoding budget (" +
+            std::to_string (kPsymDecodedBytesPerFileByte) + " bytes a byte of file)");
+    decoded_ += coded.raw_length;
+    try {
+      decoded_content_ = decodePsymPayload (coded);
+    }
+    catch (const std::runtime_error& e) {
+      fail (section_ + ": " + e.what ());
+    }
+    return ByteReader (decoded_content_.data (), decoded_content_.size ());
+  }
+
+  /** 2.x: the least and most raw bytes of the section \a tag, from the header's counts
+    * (parseHeader () has bounded the point counts by the decoding budget, below 2^57 for any
+    * file that fits in memory, and num_sets_ is 32-bit: nothing overflows). */
+  void
+  rawLengths (const char* tag, std::uint64_t& least, std::uint64_t& most) const
+  {
+    const auto is = [tag] (const char* known) { return std::memcmp (tag, known, 4) == 0; };
+    if (is (kTagUrshapes)) {
+      // A record takes 56 bytes + its name (< 65536) + 3 values of 2 to 8 bytes a point.
+      const std::uint64_t sets = num_sets_;
+      least = sets * kUrshapeRecordMinSize + num_urshape_points_ * 3 * 2;
+      most = sets * (kUrshapeRecordMinSize + 0xffff) + num_urshape_points_ * 3 * 8;
+    }
+    else if (is (kTagTransforms))
+      least = most = num_instances_ * std::uint64_t (kInstanceRecordSize);
+    else if (is (kTagUncovered))
+      least = most = num_uncovered_ * 12;
+    else if (is (kTagUrshapeColors))
+      least = most = num_urshape_points_ * 3;
+    else if (is (kTagExtents)) {
+      // A record per instance; restore bits of at most the largest urshape (at most all
+      // urshape points) each; at most every uncovered point as a verbatim index, 8 bytes each.
+      const std::uint64_t max = std::numeric_limits<std::uint64_t>::max ();
+      const std::uint64_t instances = num_instances_;
+      const std::uint64_t bits = num_urshape_points_ / 8 + 1;
+      least = instances * kExtentRecordMinSize;
+      most = bits > max / std::max<std::uint64_t> (1, instances) ? max : instances * bits;
+      most = most > max - least ? max : most + least;
+      most = num_uncovered_ > (max - most) / 8 ? max : most + 8 * num_uncovered_;
+    }
+    else
+      least = most = num_uncovered_ * 3;
+  }
+
+  /** \return the 3 \a count \a width bytes of point values \a reader is at (which the caller
+    * has checked are there), as 1.0 stores them, x y z interleaved: 2.x undoes the pre-filter
+    * into \a plain. */
+  const char*
+  pointValues (ByteReader& reader, std::size_t count, std::size_t width, std::string& plain) const
+  {
+    const char* at = reader.take (3 * count * width);
+    if (!coded_)
+      return at;
+    plain = unprefilterTriples (at, count, width);
+    return plain.data ();
   }
 
   /** \return the stored integer \a k of an int16 / int32 urshape as a double. The writer
@@ -663,22 +862,25 @@ private:
               " points, more than the header's total of " + std::to_string (num_urshape_points_));
       const std::size_t width = encodingWidth (urshape.encoding);
       need (reader, count, 3 * width, set + " points");
+      std::string plain;
+      ByteReader values (pointValues (reader, static_cast<std::size_t> (count), width, plain),
+                         static_cast<std::size_t> (3 * count * width));
       urshape.points.resize (static_cast<std::size_t> (count));
       for (Eigen::Vector3d& p : urshape.points) {
         for (int d = 0; d < 3; ++d) {
           double relative = 0.0;
           switch (urshape.encoding) {
           case PsymEncoding::float32:
-            relative = static_cast<double> (reader.f32 ());
+            relative = static_cast<double> (values.f32 ());
             break;
           case PsymEncoding::float64:
-            relative = reader.f64 ();
+            relative = values.f64 ();
             break;
           case PsymEncoding::int16:
-            relative = urshape.step * integerIndex (static_cast<std::int16_t> (reader.u16 ()), set);
+            relative = urshape.step * integerIndex (static_cast<std::int16_t> (values.u16 ()), set);
             break;
           case PsymEncoding::int32:
-            relative = urshape.step * integerIndex (static_cast<std::int32_t> (reader.u32 ()), set);
+            relative = urshape.step * integerIndex (static_cast<std::int32_t> (values.u32 ()), set);
             break;
           }
           p[d] = urshape.origin[d] + relative;
@@ -730,9 +932,12 @@ private:
     if (reader.left () / 12 != num_uncovered_ || reader.left () % 12 != 0)
       fail (section_ + ": " + std::to_string (reader.left ()) + " bytes for " +
             std::to_string (num_uncovered_) + " points of 12 bytes");
-    data_.uncovered_xyz.resize (static_cast<std::size_t> (3 * num_uncovered_));
+    const std::size_t count = static_cast<std::size_t> (num_uncovered_);
+    std::string plain;
+    ByteReader values (pointValues (reader, count, 4, plain), 12 * count);
+    data_.uncovered_xyz.resize (3 * count);
     for (float& v : data_.uncovered_xyz)
-      v = reader.f32 ();
+      v = values.f32 ();
   }
 
   void
@@ -746,6 +951,63 @@ private:
       const char* at = reader.take (size);
       urshape.rgb.assign (reinterpret_cast<const std::uint8_t*> (at),
                           reinterpret_cast<const std::uint8_t*> (at) + size);
+    }
+  }
+
+  void
+  parseExtents (ByteReader& reader)
+  {
+    std::map<std::uint32_t, std::size_t> urshape_size;
+    for (const PsymUrshape& urshape : data_.urshapes)
+      urshape_size[urshape.set_id] = urshape.points.size ();
+    std::vector<char> taken;
+    for (std::size_t i = 0; i < data_.instances.size (); ++i) {
+      PsymInstance& instance = data_.instances[i];
+      const std::string label = "instance " + std::to_string (i) + " (id " +
+                                std::to_string (instance.instance_id) + ")";
+      const std::string what = section_ + ": " + label;
+      need (reader, 1, kExtentRecordMinSize, label);
+      const std::uint32_t id = reader.u32 ();
+      const std::uint8_t flags = reader.u8 ();
+      reader.take (3);
+      const std::uint64_t num_verbatim = reader.u64 ();
+      if (id != instance.instance_id)
+        fail (what + ": record names instance " + std::to_string (id) +
+              " (records follow the XFRM order)");
+      if (flags > 1)
+        fail (what + ": unknown flags " + std::to_string (flags));
+      if (flags & 1) {
+        const auto found = urshape_size.find (instance.set_id);
+        const std::size_t n = found == urshape_size.end () ? 0 : found->second;
+        need (reader, (n + 7) / 8, 1, label + " restore bits");
+        const char* bits = reader.take ((n + 7) / 8);
+        instance.restore.resize (n);
+        for (std::size_t j = 0; j < n; ++j)
+          instance.restore[j] = (static_cast<std::uint8_t> (bits[j / 8]) >> (j % 8)) & 1u;
+        if (n % 8 != 0 && (static_cast<std::uint8_t> (bits[n / 8]) >> (n % 8)) != 0)
+          fail (what + ": restore bits beyond its urshape's " + std::to_string (n) + " points");
+      }
+      if (num_verbatim > num_uncovered_)
+        fail (what + ": " + std::to_string (num_verbatim) + " verbatim points, more than the " +
+              std::to_string (num_uncovered_) + " uncovered points");
+      need (reader, num_verbatim, 8, label + " verbatim points");
+      instance.verbatim.resize (static_cast<std::size_t> (num_verbatim));
+      std::uint64_t previous = 0;
+      for (std::size_t k = 0; k < instance.verbatim.size (); ++k) {
+        const std::uint64_t step = reader.u64 ();
+        // previous < num_uncovered_ here (0 for the first, which may be point 0).
+        if ((k > 0 && step == 0) || step >= num_uncovered_ - previous)
+          fail (what + ": verbatim point " + std::to_string (k) + " is not an uncovered point "
+                "above the previous one");
+        previous += step;
+        if (taken.empty ())
+          taken.assign (static_cast<std::size_t> (num_uncovered_), 0);
+        if (taken[static_cast<std::size_t> (previous)])
+          fail (what + ": verbatim point " + std::to_string (previous) +
+                " belongs to another instance too");
+        taken[static_cast<std::size_t> (previous)] = 1;
+        instance.verbatim[k] = previous;
+      }
     }
   }
 
@@ -765,6 +1027,13 @@ private:
   const std::string& source_;
   PsymData data_;
   std::string section_;
+  /** Version 2.x: the payloads are coded. */
+  bool coded_ = false;
+  /** Payload bytes the file may decode to (2.x), and those decoded so far. */
+  std::uint64_t decoding_budget_ = 0;
+  std::uint64_t decoded_ = 0;
+  /** The decoded payload of the current section (2.x). */
+  std::string decoded_content_;
   std::uint32_t header_size_ = 0;
   std::uint32_t num_sections_ = 0;
   std::uint32_t num_sets_ = 0;

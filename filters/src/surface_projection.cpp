@@ -5,8 +5,10 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
+#include <map>
 #include <stdexcept>
 #include <string>
 
@@ -435,6 +437,40 @@ estimateSurfaceNoise (const PointKdTree& tree, int k, std::size_t max_queries)
   // 1.4826 x median: sigma of a Gaussian; the plane through k points absorbs 3 of k degrees.
   const double correction = std::sqrt (static_cast<double> (k) / static_cast<double> (k - 3));
   return 1.4826 * distances[middle] * correction;
+}
+
+std::vector<SurfaceSample>
+resampleSurface (const PointKdTree& tree, const std::vector<SurfaceSample>& projected,
+                 double spacing, double max_residual, const SurfaceProjectionOptions& options)
+{
+  if (!(std::isfinite (spacing) && spacing > 0.0))
+    throw std::invalid_argument ("resampleSurface: spacing must be > 0, got " +
+                                 std::to_string (spacing));
+  std::map<std::array<long, 3>, std::pair<Eigen::Vector3d, int>> cells;
+  for (const SurfaceSample& sample : projected) {
+    if (!sample.valid)
+      continue;
+    const Eigen::Vector3f& p = sample.point;
+    auto& cell = cells[{static_cast<long> (std::floor (p.x () / spacing)),
+                        static_cast<long> (std::floor (p.y () / spacing)),
+                        static_cast<long> (std::floor (p.z () / spacing))}];
+    if (cell.second == 0)
+      cell.first.setZero ();
+    cell.first += p.cast<double> ();
+    ++cell.second;
+  }
+  std::vector<Eigen::Vector3f> centroids;
+  centroids.reserve (cells.size ());
+  for (const auto& entry : cells)
+    centroids.push_back ((entry.second.first / entry.second.second).cast<float> ());
+  const std::vector<SurfaceSample> samples = projectOntoSurface (tree, centroids, options);
+  std::vector<SurfaceSample> kept;
+  kept.reserve (samples.size ());
+  for (std::size_t c = 0; c < samples.size (); ++c)
+    if (samples[c].valid && samples[c].residual <= max_residual &&
+        (samples[c].point - centroids[c]).norm () <= spacing)
+      kept.push_back (samples[c]);
+  return kept;
 }
 
 } // namespace pcl_symmetry

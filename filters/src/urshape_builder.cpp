@@ -1,7 +1,12 @@
 /** \file urshape_builder.cpp  buildUrshape (): an instance set's points back in the urshape
-  * frame, merged on a voxel grid (or the first instance as it is), then snapped to the
-  * encoding that will store them. */
+  * frame, reconstructed (projected onto their common surface and resampled), merged on a voxel
+  * grid, or the first instance as it is, then snapped to the encoding that will store them;
+  * urshapeCoverage (): which urshape points each instance gets back. */
 
+#include <pcl_symmetry/features/point_kdtree.h>
+#include <pcl_symmetry/features/point_spacing.h>
+#include <pcl_symmetry/filters/co_occurrence.h>
+#include <pcl_symmetry/filters/surface_projection.h>
 #include <pcl_symmetry/filters/urshape_builder.h>
 
 #include <Eigen/LU>
@@ -50,12 +55,19 @@ struct Sample
   std::array<std::uint8_t, 3> rgb;
 };
 
-std::vector<Sample>
-mergedSamples (const InstanceSet& set, const std::vector<Eigen::Vector3f>& points,
-               const std::vector<std::uint8_t>* rgb, const UrshapeOptions& options)
+/** The set's finite instance points in the urshape frame, with the instance (position in the
+  * set) and the input index of each. */
+struct FramedPoints
 {
-  const double voxel = options.voxel_size;
-  std::unordered_map<VoxelKey, Cell, VoxelKeyHash> cells;
+  std::vector<Eigen::Vector3f> positions;
+  std::vector<int> instance_of;
+  std::vector<int> source;
+};
+
+FramedPoints
+pointsInUrshapeFrame (const InstanceSet& set, const std::vector<Eigen::Vector3f>& points)
+{
+  FramedPoints framed;
   for (std::size_t k = 0; k < set.instances.size (); ++k) {
     const Instance& instance = set.instances[k];
     const Eigen::Matrix4d inverse = instance.transform.inverse ();
@@ -63,20 +75,38 @@ mergedSamples (const InstanceSet& set, const std::vector<Eigen::Vector3f>& point
       const Eigen::Vector3f& p = points[static_cast<std::size_t> (index)];
       if (!p.allFinite ())
         continue;
-      const Eigen::Vector3d q =
-          inverse.topLeftCorner<3, 3> () * p.cast<double> () + inverse.topRightCorner<3, 1> ();
-      const VoxelKey key{{static_cast<std::int64_t> (std::floor (q[0] / voxel)),
-                          static_cast<std::int64_t> (std::floor (q[1] / voxel)),
-                          static_cast<std::int64_t> (std::floor (q[2] / voxel))}};
-      Cell& cell = cells[key];
-      cell.sum += q;
-      if (rgb)
-        for (int c = 0; c < 3; ++c)
-          cell.rgb[c] += (*rgb)[3 * static_cast<std::size_t> (index) + c];
-      ++cell.count;
-      if (cell.instances.empty () || cell.instances.back () != k)
-        cell.instances.push_back (static_cast<std::uint32_t> (k));
+      framed.positions.push_back (
+          (inverse.topLeftCorner<3, 3> () * p.cast<double> () + inverse.topRightCorner<3, 1> ())
+              .cast<float> ());
+      framed.instance_of.push_back (static_cast<int> (k));
+      framed.source.push_back (index);
     }
+  }
+  return framed;
+}
+
+std::vector<Sample>
+mergedSamples (const InstanceSet& set, const std::vector<Eigen::Vector3f>& points,
+               const std::vector<std::uint8_t>* rgb, const UrshapeOptions& options)
+{
+  const double voxel = options.voxel_size;
+  std::unordered_map<VoxelKey, Cell, VoxelKeyHash> cells;
+  const FramedPoints framed = pointsInUrshapeFrame (set, points);
+  for (std::size_t i = 0; i < framed.positions.size (); ++i) {
+    const std::size_t k = static_cast<std::size_t> (framed.instance_of[i]);
+    const std::size_t index = static_cast<std::size_t> (framed.source[i]);
+    const Eigen::Vector3d q = framed.positions[i].cast<double> ();
+    const VoxelKey key{{static_cast<std::int64_t> (std::floor (q[0] / voxel)),
+                        static_cast<std::int64_t> (std::floor (q[1] / voxel)),
+                        static_cast<std::int64_t> (std::floor (q[2] / voxel))}};
+    Cell& cell = cells[key];
+    cell.sum += q;
+    if (rgb)
+      for (int c = 0; c < 3; ++c)
+        cell.rgb[c] += (*rgb)[3 * index + c];
+    ++cell.count;
+    if (cell.instances.empty () || cell.instances.back () != k)
+      cell.instances.push_back (static_cast<std::uint32_t> (k));
   }
 
   // Deterministic order: by voxel key.
@@ -115,6 +145,78 @@ mergedSamples (const InstanceSet& set, const std::vector<Eigen::Vector3f>& point
     for (int i = 0; i < 3; ++i)
       sample.rgb[i] = static_cast<std::uint8_t> (
           std::lround (cell.rgb[i] / static_cast<double> (cell.count)));
+    samples.push_back (sample);
+  }
+  return samples;
+}
+
+std::vector<Sample>
+reconstructedSamples (const InstanceSet& set, const std::vector<Eigen::Vector3f>& points,
+                      const std::vector<std::uint8_t>* rgb, const UrshapeOptions& options,
+                      double* noise_out)
+{
+  const FramedPoints framed = pointsInUrshapeFrame (set, points);
+  // s0: the median spacing of the instance points as scanned.
+  std::vector<Eigen::Vector3f> scanned;
+  scanned.reserve (framed.source.size ());
+  for (const int index : framed.source)
+    scanned.push_back (points[static_cast<std::size_t> (index)]);
+  double s0 = scanned.size () >= 2 ? medianPointSpacing (PointKdTree (std::move (scanned))) : 0.0;
+  if (!(s0 > 0.0))
+    s0 = options.voxel_size;
+
+  // Co-occurrence (min support > 0): a point counts when enough instances see it.
+  const int num_instances = static_cast<int> (set.instances.size ());
+  std::vector<Eigen::Vector3f> kept;
+  std::vector<int> kept_source;
+  if (options.min_support > 0.0 && !framed.positions.empty ()) {
+    const std::vector<int> counts =
+        countCoOccurrence (framed.positions, framed.instance_of, num_instances, 2.0 * s0);
+    const int needed = std::max (std::min (2, num_instances),
+                                 static_cast<int> (std::ceil (options.min_support * num_instances - 1e-9)));
+    for (std::size_t i = 0; i < counts.size (); ++i)
+      if (counts[i] >= needed) {
+        kept.push_back (framed.positions[i]);
+        kept_source.push_back (framed.source[i]);
+      }
+  }
+  else {
+    kept = framed.positions;
+    kept_source = framed.source;
+  }
+  if (kept.size () < 3)
+    return {};
+
+  const PointKdTree tree (kept);
+  const double noise = estimateSurfaceNoise (tree);
+  SurfaceProjectionOptions projection;
+  projection.radius = 2.0 * s0;
+  projection.residual_scale = std::max (2.5 * noise, 0.01 * s0);
+  // The voxel centroids of the merged points, projected onto their surface: one projection per
+  // urshape sample (projecting every point first, as the reconstruction's denoising does,
+  // costs 3-15 x more and moves the samples by less than the quantisation).
+  std::vector<SurfaceSample> merged (kept.size ());
+  for (std::size_t i = 0; i < kept.size (); ++i) {
+    merged[i].point = kept[i];
+    merged[i].valid = true;
+  }
+  const std::vector<SurfaceSample> resampled = resampleSurface (
+      tree, merged, options.voxel_size, 3.0 * std::max (noise, 0.003 * s0), projection);
+  if (noise_out)
+    *noise_out = noise;
+
+  std::vector<Sample> samples;
+  samples.reserve (resampled.size ());
+  std::vector<PointKdTree::Match> found;
+  for (const SurfaceSample& surface : resampled) {
+    Sample sample;
+    sample.position = surface.point.cast<double> ();
+    sample.rgb = {{0, 0, 0}};
+    if (rgb && tree.nearestKSearch (surface.point, 1, found) == 1) {
+      const std::size_t index = static_cast<std::size_t> (kept_source[found[0].first]);
+      for (int c = 0; c < 3; ++c)
+        sample.rgb[c] = (*rgb)[3 * index + c];
+    }
     samples.push_back (sample);
   }
   return samples;
@@ -164,9 +266,14 @@ buildUrshape (const InstanceSet& set, const std::vector<Eigen::Vector3f>& points
                                  ": the urshape voxel size must be > 0, got " +
                                  std::to_string (options.voxel_size));
 
-  const std::vector<Sample> samples = options.mode == UrshapeMode::merged && has_points
-                                          ? mergedSamples (set, points, rgb, options)
-                                          : firstInstanceSamples (set, points, rgb);
+  std::vector<Sample> samples;
+  double noise = 0.0; // the set's noise, when reconstructed
+  if (!has_points || options.mode == UrshapeMode::first_instance)
+    samples = firstInstanceSamples (set, points, rgb);
+  else if (options.mode == UrshapeMode::merged)
+    samples = mergedSamples (set, points, rgb, options);
+  else
+    samples = reconstructedSamples (set, points, rgb, options, &noise);
 
   PsymUrshape urshape;
   urshape.set_id = static_cast<std::uint32_t> (set.id);
@@ -184,7 +291,12 @@ buildUrshape (const InstanceSet& set, const std::vector<Eigen::Vector3f>& points
   const bool integer =
       options.encoding == PsymEncoding::int16 || options.encoding == PsymEncoding::int32;
   if (integer) {
+    // A quarter of the spacing; reconstructed, at most half the noise (quantisation RMS
+    // step / sqrt (12) per axis: a seventh of the noise), so the denoised surface keeps its
+    // accuracy.
     urshape.step = options.voxel_size / 4.0;
+    if (noise > 0.0)
+      urshape.step = std::min (urshape.step, noise / 2.0);
     if (!(urshape.step > 0.0))
       urshape.encoding = PsymEncoding::float32;
     else {
@@ -208,6 +320,60 @@ buildUrshape (const InstanceSet& set, const std::vector<Eigen::Vector3f>& points
   }
   snapToEncoding (urshape);
   return urshape;
+}
+
+UrshapeCoverage
+urshapeCoverage (const InstanceSet& set, const std::vector<Eigen::Vector3f>& points,
+                 const PsymUrshape& urshape, double spacing)
+{
+  if (!(std::isfinite (spacing) && spacing > 0.0))
+    throw std::invalid_argument ("set " + std::to_string (set.id) +
+                                 ": the urshape spacing must be > 0, got " + std::to_string (spacing));
+  const FramedPoints framed = pointsInUrshapeFrame (set, points);
+  std::vector<Eigen::Vector3f> shape;
+  shape.reserve (urshape.points.size ());
+  for (const Eigen::Vector3d& u : urshape.points)
+    shape.push_back (u.cast<float> ());
+
+  UrshapeCoverage coverage;
+  coverage.restore.assign (set.instances.size (), std::vector<std::uint8_t> (shape.size (), 0));
+  std::vector<PointKdTree::Match> found;
+  for (std::size_t k = 0; k < set.instances.size (); ++k) {
+    std::vector<Eigen::Vector3f> own;
+    std::vector<int> own_source;
+    for (std::size_t i = 0; i < framed.positions.size (); ++i)
+      if (framed.instance_of[i] == static_cast<int> (k)) {
+        own.push_back (framed.positions[i]);
+        own_source.push_back (framed.source[i]);
+      }
+    if (own.empty ())
+      continue;
+    const PointKdTree own_tree (own);
+    const double own_spacing = own.size () >= 2 ? medianPointSpacing (own_tree) : 0.0;
+    const double radius = 1.5 * std::max (spacing, own_spacing);
+    const float squared_radius = static_cast<float> (radius * radius);
+    std::vector<Eigen::Vector3f> restored;
+    for (std::size_t u = 0; u < shape.size (); ++u)
+      if (own_tree.nearestKSearch (shape[u], 1, found) == 1 && found[0].second <= squared_radius) {
+        coverage.restore[k][u] = 1;
+        restored.push_back (shape[u]);
+      }
+    if (restored.empty ()) {
+      coverage.unrepresented.insert (coverage.unrepresented.end (), own_source.begin (),
+                                     own_source.end ());
+      continue;
+    }
+    const PointKdTree restored_tree (restored);
+    const float squared_spacing = static_cast<float> (spacing * spacing);
+    for (std::size_t i = 0; i < own.size (); ++i)
+      if (restored_tree.nearestKSearch (own[i], 1, found) == 0 || found[0].second > squared_spacing)
+        coverage.unrepresented.push_back (own_source[i]);
+  }
+  std::sort (coverage.unrepresented.begin (), coverage.unrepresented.end ());
+  coverage.unrepresented.erase (
+      std::unique (coverage.unrepresented.begin (), coverage.unrepresented.end ()),
+      coverage.unrepresented.end ());
+  return coverage;
 }
 
 } // namespace pcl_symmetry

@@ -126,26 +126,38 @@ TEST_F (CompressApp, RoundTripThroughBothApps)
   EXPECT_NE (restored.out.find ("[done, "), std::string::npos) << restored.out;
   pcl::PointCloud<pcl::PointXYZL> cloud;
   ASSERT_EQ (pcl::io::loadPCDFile (path ("out.pcd"), cloud), 0);
+  // The verbatim points, then each instance's restored urshape points (all of them when the
+  // file gives no restore flags).
   ASSERT_EQ (cloud.size (), data.numUncovered () + [&] {
     std::size_t n = 0;
     for (const auto& instance : data.instances)
       for (const auto& urshape : data.urshapes)
         if (urshape.set_id == instance.set_id)
-          n += urshape.points.size ();
+          n += instance.restore.empty ()
+                   ? urshape.points.size ()
+                   : static_cast<std::size_t> (std::count (instance.restore.begin (),
+                                                           instance.restore.end (), 1));
     return n;
   }());
-  // Uncovered points first, bit-identical to the input's, label 0; then labelled instances.
+  // Verbatim points first, bit-identical to the input's and in its order: the uncovered ones
+  // with label 0, the instance points the urshape does not represent with their instance's.
   const std::vector<std::uint32_t> labels = scene_.truth.labels (scene_.cloud->size ());
+  const auto same = [] (const pcl::PointXYZ& a, const pcl::PointXYZL& b) {
+    return std::memcmp (&a.x, &b.x, 4) == 0 && std::memcmp (&a.y, &b.y, 4) == 0 &&
+           std::memcmp (&a.z, &b.z, 4) == 0;
+  };
   std::size_t k = 0, mismatches = 0;
-  for (std::size_t i = 0; i < scene_.cloud->size (); ++i)
+  for (std::size_t i = 0; i < scene_.cloud->size () && k < data.numUncovered (); ++i) {
+    const pcl::PointXYZ a ((*scene_.cloud)[i].x, (*scene_.cloud)[i].y, (*scene_.cloud)[i].z);
+    const pcl::PointXYZL& b = cloud[k];
     if (labels[i] == 0) {
-      const auto& a = (*scene_.cloud)[i];
-      const auto& b = cloud[k++];
-      mismatches += (std::memcmp (&a.x, &b.x, 4) == 0 && std::memcmp (&a.y, &b.y, 4) == 0 &&
-                     std::memcmp (&a.z, &b.z, 4) == 0 && b.label == 0)
-                        ? 0
-                        : 1;
+      mismatches += same (a, b) && b.label == 0 ? 0 : 1;
+      ++k;
     }
+    else if (b.label == labels[i] && same (a, b))
+      ++k;
+  }
+  EXPECT_EQ (k, data.numUncovered ());
   EXPECT_EQ (mismatches, 0u);
   for (std::size_t i = k; i < cloud.size (); ++i)
     ASSERT_NE (scene_.truth.findInstance (static_cast<int> (cloud[i].label)), nullptr) << i;

@@ -9,6 +9,7 @@
 #include <pcl_symmetry/filters/symmetry_compressor.h>
 #include <pcl_symmetry/generation/facade_generator.h>
 #include <pcl_symmetry/generation/generate_scene.h>
+#include <pcl_symmetry/generation/ray_caster.h>
 
 #include "support/temp_dir.h"
 
@@ -76,11 +77,21 @@ void
 expectUncoveredExact (const pcl::PointCloud<PointIn>& input, const SymmetrySet& symmetry,
                       const DecompressionResult<PointOut>& restored)
 {
+  // The verbatim points come first, in input order: the uncovered ones (label 0) and the
+  // instance points the urshape does not represent (labelled with their instance).
   const std::vector<std::uint32_t> labels = symmetry.labels (input.size ());
   std::size_t k = 0, mismatches = 0;
   for (std::size_t i = 0; i < input.size (); ++i) {
-    if (labels[i] != 0)
+    if (labels[i] != 0) {
+      // An instance point: the next verbatim point when it is that point (the verbatim points
+      // are a subsequence of the input), else it was replaced by the urshape.
+      if (k < restored.num_uncovered && restored.instance_ids[k] == labels[i]) {
+        const PointOut& q = (*restored.cloud)[k];
+        if (sameBits (input[i].x, q.x) && sameBits (input[i].y, q.y) && sameBits (input[i].z, q.z))
+          ++k;
+      }
       continue;
+    }
     ASSERT_LT (k, restored.cloud->size ());
     const PointOut& q = (*restored.cloud)[k];
     mismatches += (sameBits (input[i].x, q.x) && sameBits (input[i].y, q.y) &&
@@ -140,7 +151,7 @@ TEST (SymmetryCompressor, FacadeRoundTripWithTheTruth)
   // and the reconstruction lies on the input surface.
   const pcl_symmetry::ReconstructionError error = pcl_symmetry::measureReconstructionError (
       positions (*cloud), scene.truth, positions (*restored.cloud), symmetry);
-  EXPECT_EQ (error.input_to_output.num_points, compressed.num_covered);
+  EXPECT_EQ (error.input_to_output.num_points, compressed.num_covered + compressed.num_unrepresented);
   EXPECT_LT (error.input_to_output.rms, tolerance);
   EXPECT_LT (error.input_to_output.max, tolerance); // below a window's 0.12 m frame depth
 
@@ -156,9 +167,12 @@ TEST (SymmetryCompressor, FacadeRoundTripWithTheTruth)
             << " max " << error.input_to_output.max << "; output->input rms "
             << error.output_to_input.rms << " max " << error.output_to_input.max << std::endl;
   // The uncovered points (wall, street, door, tree, car: about 89 % of this scene) are stored
-  // verbatim, 12 bytes each, so the whole file cannot be 5x smaller than the PCD; the part
-  // that replaces the covered points is.
-  const double uncovered_bytes = 12.0 * static_cast<double> (restored.num_uncovered);
+  // verbatim (losslessly coded), so the whole file cannot be 5x smaller than the PCD; the part
+  // that replaces the covered points is: the file less a file of the verbatim points alone.
+  pcl_symmetry::PsymData verbatim_only = compressed.data;
+  verbatim_only.urshapes.clear ();
+  verbatim_only.instances.clear ();
+  const double uncovered_bytes = static_cast<double> (pcl_symmetry::encodePsym (verbatim_only).size ());
   const double covered_ratio =
       12.0 * static_cast<double> (compressed.num_covered) / (psym_size - uncovered_bytes);
   std::cout << "  covered points: " << 12.0 * compressed.num_covered << " B in PCD, "
@@ -170,45 +184,70 @@ TEST (SymmetryCompressor, FacadeRoundTripWithTheTruth)
 
 TEST (SymmetryCompressor, UrshapeModesCompared)
 {
-  // Measures what docs/psym_format.md reports: merged vs first instance, size and error.
+  // Measures what docs/psym_format.md reports: the three urshapes, size and error against the
+  // generator's true surface (facadeSurfaces: the geometry behind the points).
   const pcl_symmetry::GeneratedScene& scene = facade ();
   pcl::PointCloud<pcl::PointXYZ>::Ptr cloud (
       new pcl::PointCloud<pcl::PointXYZ> (pcl_symmetry::toXYZ (*scene.cloud)));
-  pcl_symmetry::ReconstructionError errors[2];
-  std::size_t sizes[2] = {0, 0};
-  for (const UrshapeMode mode : {UrshapeMode::merged, UrshapeMode::first_instance}) {
+  const pcl_symmetry::RayCaster truth = pcl_symmetry::facadeSurfaces (pcl_symmetry::FacadeParameters ());
+  // RMS distance to the true surface of the points of the instances of \a symmetry.
+  const auto surface_rms = [&truth] (const pcl::PointCloud<pcl::PointXYZ>& points,
+                                     const SymmetrySet& symmetry) {
+    double sum = 0.0;
+    std::size_t count = 0;
+    for (const auto& set : symmetry.instance_sets)
+      for (const auto& instance : set.instances)
+        for (const int i : instance.point_indices) {
+          pcl_symmetry::RayCaster::Closest nearest;
+          if (!truth.closest (points[static_cast<std::size_t> (i)].getVector3fMap ().cast<double> (), nearest))
+            continue;
+          sum += nearest.distance * nearest.distance;
+          ++count;
+        }
+    return count == 0 ? 0.0 : std::sqrt (sum / static_cast<double> (count));
+  };
+  const double noise = surface_rms (*cloud, scene.truth);
+
+  struct Measured
+  {
+    double rms = 0.0, max = 0.0, surface = 0.0;
+    std::size_t bytes = 0, unrepresented = 0;
+  };
+  const UrshapeMode modes[] = {UrshapeMode::reconstructed, UrshapeMode::merged,
+                               UrshapeMode::first_instance};
+  const char* const names[] = {"reconstructed", "merged", "first_instance"};
+  Measured measured[3];
+  for (int m = 0; m < 3; ++m) {
     SymmetryCompressor<pcl::PointXYZ> compressor;
     compressor.setInputCloud (cloud);
     compressor.setSymmetrySet (scene.truth);
-    compressor.setUrshapeMode (mode);
+    compressor.setUrshapeMode (modes[m]);
     const CompressionResult compressed = compressor.compress ();
     ASSERT_TRUE (compressed.success);
-    const std::size_t bytes = pcl_symmetry::encodePsym (compressed.data).size ();
-    const DecompressionResult<pcl::PointXYZ> restored =
-        SymmetryCompressor<pcl::PointXYZ>::decompress (compressed.data);
+    const DecompressionResult<pcl::PointXYZ> restored = SymmetryCompressor<pcl::PointXYZ>::decompress (
+        pcl_symmetry::decodePsym (pcl_symmetry::encodePsym (compressed.data)));
     ASSERT_TRUE (restored.success);
     const pcl_symmetry::ReconstructionError error = pcl_symmetry::measureReconstructionError (
         positions (*cloud), scene.truth, positions (*restored.cloud), restored.symmetry);
-    std::cout << (mode == UrshapeMode::merged ? "merged" : "first_instance") << ": "
-              << compressed.num_urshape_points << " urshape points, " << bytes
+    measured[m] = {error.input_to_output.rms, error.input_to_output.max,
+                   surface_rms (*restored.cloud, restored.symmetry),
+                   pcl_symmetry::encodePsym (compressed.data).size (), compressed.num_unrepresented};
+    std::cout << names[m] << ": " << compressed.num_urshape_points << " urshape points, "
+              << measured[m].unrepresented << " instance points verbatim, " << measured[m].bytes
               << " bytes; input->output rms " << error.input_to_output.rms << " max "
-              << error.input_to_output.max << "; output->input rms "
-              << error.output_to_input.rms << " max " << error.output_to_input.max << std::endl;
+              << error.input_to_output.max << "; to the true surface: RMS " << measured[m].surface
+              << " (input " << noise << ")" << std::endl;
     EXPECT_GT (compressed.num_urshape_points, 0u);
-    errors[mode == UrshapeMode::merged ? 0 : 1] = error;
-    sizes[mode == UrshapeMode::merged ? 0 : 1] = bytes;
-    if (mode == UrshapeMode::first_instance) {
-      // The first instance as it is: its own points come back (up to quantisation).
-      const auto& first = scene.truth.instance_sets[0].instances[0];
-      EXPECT_EQ (restored.symmetry.instance_sets[0].instances[0].point_indices.size (),
-                 first.point_indices.size ());
-    }
+    // Every instance point has a restored point of its instance within the tolerance, or is
+    // one of its verbatim points.
+    EXPECT_LE (error.input_to_output.max, compressed.tolerance);
   }
-  // The merged urshape replaces every instance better (it has the parts one instance does
-  // not see), for a slightly larger file.
-  EXPECT_LT (errors[0].input_to_output.rms, 0.6 * errors[1].input_to_output.rms);
-  EXPECT_LT (errors[0].input_to_output.max, 0.5 * errors[1].input_to_output.max);
-  EXPECT_LT (sizes[0], sizes[1] + sizes[1] / 20);
+  // The reconstruction is the urshape with the least noise: well under the input's.
+  EXPECT_LT (measured[0].surface, 0.75 * noise);
+  EXPECT_LT (measured[0].surface, measured[1].surface);
+  // One instance as the urshape lacks what the others see: they keep those points verbatim.
+  EXPECT_GT (measured[2].unrepresented, 10 * std::max<std::size_t> (1, measured[0].unrepresented));
+  EXPECT_GT (measured[2].bytes, measured[0].bytes);
 }
 
 TEST (SymmetryCompressor, MirroredInstanceRoundTrip)
@@ -272,19 +311,28 @@ TEST (SymmetryCompressor, MirroredInstanceRoundTrip)
       positions (*cloud), symmetry, positions (*restored.cloud), restored.symmetry);
   EXPECT_LT (error.input_to_output.max, 0.01);
   EXPECT_LT (error.output_to_input.max, 0.01);
-  // Without the mirror (a pure translation) the bump lands on the wrong side.
+  EXPECT_EQ (compressed.num_unrepresented, 0u);
+  // Without the mirror (a pure translation) the bump would land on the wrong side: the urshape
+  // does not represent the second copy's bump, so those points are kept verbatim, in their
+  // instance, and nothing is lost.
   Eigen::Matrix4d translation = Eigen::Matrix4d::Identity ();
   translation.topRightCorner<3, 1> () = mirror.topRightCorner<3, 1> ();
   SymmetrySet wrong = symmetry;
   wrong.instance_sets[0].instances[1].transform = translation;
   compressor.setSymmetrySet (wrong);
   compressor.setUrshapeMode (UrshapeMode::first_instance);
-  const CompressionResult bad = compressor.compress ();
-  const DecompressionResult<pcl::PointXYZ> misplaced =
-      SymmetryCompressor<pcl::PointXYZ>::decompress (bad.data);
-  const pcl_symmetry::ReconstructionError wrong_error = pcl_symmetry::measureReconstructionError (
-      positions (*cloud), symmetry, positions (*misplaced.cloud), misplaced.symmetry);
-  EXPECT_GT (wrong_error.input_to_output.max, 0.05);
+  CompressionResult bad;
+  const DecompressionResult<pcl::PointXYZ> kept =
+      roundTrip (compressor, dir.path ("wrong.psym"), bad);
+  ASSERT_TRUE (kept.success);
+  EXPECT_GE (bad.num_unrepresented, 100u);
+  EXPECT_EQ (kept.num_uncovered, 1u + bad.num_unrepresented);
+  expectUncoveredExact (*cloud, wrong, kept);
+  const pcl_symmetry::ReconstructionError kept_error = pcl_symmetry::measureReconstructionError (
+      positions (*cloud), wrong, positions (*kept.cloud), kept.symmetry);
+  EXPECT_LE (kept_error.input_to_output.max, 0.01);
+  // Restored points lie only where the instance had surface: none on the wrong side.
+  EXPECT_LE (kept_error.output_to_input.max, 0.015);
 }
 
 TEST (SymmetryCompressor, ColourAndLabels)

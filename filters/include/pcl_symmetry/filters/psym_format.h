@@ -17,9 +17,15 @@ namespace pcl_symmetry {
 /** The 8 bytes every .psym file starts with: "PSYM", CR, LF, 0x1A, LF (as PNG's signature, it
   * catches text-mode transfers and truncated first lines). */
 constexpr char kPsymMagic[8] = {'P', 'S', 'Y', 'M', '\r', '\n', '\x1a', '\n'};
-/** Format version written; readers accept this major version and any minor version. */
-constexpr std::uint16_t kPsymVersionMajor = 1;
+/** Format version written by default: 2.0, every section payload entropy coded
+  * (psym_coding.h). The reader reads major versions 1 (plain payloads) and 2, any minor
+  * version; encodePsym () still writes 1.0 on request. */
+constexpr std::uint16_t kPsymVersionMajor = 2;
 constexpr std::uint16_t kPsymVersionMinor = 0;
+/** 2.0: a file decodes to at most this many payload bytes per byte it has after its header
+  * (decompression bombs: the reader refuses more before allocating it; the writer pads the
+  * rare file of nearly identical points that would compress better). */
+constexpr std::uint64_t kPsymDecodedBytesPerFileByte = 1024;
 
 /** \brief How the points of an urshape are stored. */
 enum class PsymEncoding : std::uint8_t
@@ -65,6 +71,12 @@ struct PCL_SYMMETRY_FILTERS_EXPORT PsymInstance
   std::uint32_t instance_id = 0;
   double score = 0.0;
   Eigen::Matrix4d transform = Eigen::Matrix4d::Identity ();
+  /** Per point of its set's urshape, 1 when the point is restored into this instance (the
+    * urshape's surface that the instance had); empty: every point is. */
+  std::vector<std::uint8_t> restore;
+  /** The instance's own points that are stored verbatim (those the urshape does not
+    * represent): indices into the uncovered points, ascending. */
+  std::vector<std::uint64_t> verbatim;
 };
 
 /** \brief The content of a .psym file. */
@@ -104,20 +116,27 @@ PCL_SYMMETRY_FILTERS_EXPORT void
 snapToEncoding (PsymUrshape& urshape);
 
 /** \brief Serialise \a data as the bytes of a .psym file (docs/psym_format.md).
+  * \param[in] data what to write
+  * \param[in] version_major 2 (default: coded payloads) or 1 (the plain 1.0 layout, for
+  *            readers of 1.x)
   * \throws std::invalid_argument when \a data is inconsistent (colour sizes, instance set ids
-  *         without an urshape, a coordinate that does not fit its encoding); the message names
-  *         the field. */
+  *         without an urshape, a coordinate that does not fit its encoding; the message names
+  *         the field) or \a version_major is neither 1 nor 2; std::runtime_error when the
+  *         entropy coder fails (out of memory). */
 PCL_SYMMETRY_FILTERS_EXPORT std::string
-encodePsym (const PsymData& data);
+encodePsym (const PsymData& data, std::uint16_t version_major = kPsymVersionMajor);
 
-/** \brief Parse the bytes of a .psym file. Every length and count is checked against the bytes
-  * left before anything is allocated; every section's CRC32 is checked.
+/** \brief Parse the bytes of a .psym file, version 1.x or 2.x. Every length and count is
+  * checked against the bytes left (1.x) or the decoding budget (2.x: the header's counts and
+  * kPsymDecodedBytesPerFileByte) before anything is allocated; every section's CRC32 is checked,
+  * and every 2.x payload must decode to exactly the length its codec header declares.
   * \param[in] bytes the whole file
   * \param[in] source the name that starts error messages (the path)
   * \throws InputError "<source>: <what is wrong>", e.g. "a.psym: bad magic (not a .psym
-  *         file)", "a.psym: unsupported format version 2.0 (this reader reads 1.x)",
+  *         file)", "a.psym: unsupported format version 3.0 (this reader reads 1.x and 2.x)",
   *         "a.psym: section 2 (XFRM) truncated: needs 1096 bytes, 17 left",
-  *         "a.psym: checksum mismatch in section 1 (URSH)". */
+  *         "a.psym: checksum mismatch in section 1 (URSH)",
+  *         "a.psym: section 3 (UNCV): damaged or truncated .xz stream". */
 PCL_SYMMETRY_FILTERS_EXPORT PsymData
 decodePsym (const std::string& bytes, const std::string& source = "data.psym");
 

@@ -83,6 +83,24 @@ PCL_SYMMETRY_FILTERS_EXPORT std::vector<SurfaceSample>
 projectOntoSurface (const PointKdTree& tree, const std::vector<Eigen::Vector3f>& queries,
                     const SurfaceProjectionOptions& options);
 
+/** \brief Resample the surface that projected points lie on: one sample per occupied voxel of
+  * edge \a spacing (voxels aligned on the origin), the centroid of the valid \a projected
+  * points in it projected again onto the surface of \a tree (projectOntoSurface () with
+  * \a options). A sample is dropped when its fit residual exceeds \a max_residual or it moved
+  * by more than \a spacing from the centroid (no single surface there).
+  *
+  * \param[in] tree the surface samples (metres); at least 3 points
+  * \param[in] projected points already on the surface (invalid ones are skipped)
+  * \param[in] spacing the voxel edge (metres, > 0): the target sample spacing
+  * \param[in] max_residual the largest fit residual kept (metres)
+  * \param[in] options the projection's parameters
+  * \return the samples, in voxel order (x, then y, then z index); deterministic.
+  * \throws std::invalid_argument when \a spacing is not positive or an option is out of
+  *         range. */
+PCL_SYMMETRY_FILTERS_EXPORT std::vector<SurfaceSample>
+resampleSurface (const PointKdTree& tree, const std::vector<SurfaceSample>& projected,
+                 double spacing, double max_residual, const SurfaceProjectionOptions& options);
+
 /** \brief The noise of a point set: 1.4826 x the median distance of a point to the plane of its
   * \a k nearest neighbours (robust sigma), estimated on at most \a max_queries points taken at a
   * fixed stride. \return metres; 0 for fewer than \a k points. */

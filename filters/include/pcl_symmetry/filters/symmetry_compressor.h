@@ -10,6 +10,8 @@
 #include <pcl_symmetry/filters/psym_format.h>
 #include <pcl_symmetry/filters/urshape_builder.h>
 
+#include <pcl/common/io.h>
+#include <pcl/io/pcd_io.h>
 #include <pcl/memory.h>
 #include <pcl/pcl_macros.h>
 #include <pcl/point_cloud.h>
@@ -17,6 +19,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace pcl_symmetry {
@@ -28,8 +31,12 @@ struct PCL_SYMMETRY_FILTERS_EXPORT CompressionResult
   bool success = false;
   /** The file content: write it with writePsymFile (). */
   PsymData data;
-  /** Input points that belong to an instance (replaced by urshape copies). */
+  /** Input points that belong to an instance and that the urshape represents (replaced by
+    * urshape copies). */
   std::size_t num_covered = 0;
+  /** Instance points the urshape does not represent (urshapeCoverage ()): stored verbatim,
+    * with the uncovered points. */
+  std::size_t num_unrepresented = 0;
   /** Points stored in all urshapes together. */
   std::size_t num_urshape_points = 0;
   /** The tolerance used (metres, local units): the given one, or the automatic one. */
@@ -42,31 +49,51 @@ struct DecompressionResult
 {
   /** false when the data was inconsistent (logged with PCL_ERROR); the cloud is then empty. */
   bool success = false;
-  /** The points, local frame (file coordinates = point + symmetry.offset): first the
-    * uncovered points, exactly as compressed, then each instance's transformed urshape, in
-    * instance order. Never null. */
+  /** The points, local frame (file coordinates = point + symmetry.offset): first the points
+    * stored verbatim, exactly as compressed, in input order (the uncovered points, and the
+    * instance points the urshape does not represent), then each instance's transformed
+    * urshape (the part of it the instance had, PsymInstance::restore), in instance order.
+    * Never null. */
   typename pcl::PointCloud<PointT>::Ptr cloud{new pcl::PointCloud<PointT>};
   /** The instance sets and transforms of the file, point_indices into cloud. */
   SymmetrySet symmetry;
-  /** Per point of cloud, the global id of the instance it came from; 0 = uncovered. */
+  /** Per point of cloud, the global id of the instance it belongs to; 0 = uncovered. */
   std::vector<std::uint32_t> instance_ids;
-  /** The number of uncovered points (the first ones of cloud). */
+  /** The number of points stored verbatim (the first ones of cloud). */
   std::size_t num_uncovered = 0;
 };
 
+/** \brief The size in bytes of \a cloud written by pcl::io::savePCDFileBinary (header plus
+  * packed fields): the size compression ratios are measured against. */
+template <typename PointT>
+std::size_t
+binaryPcdSize (const pcl::PointCloud<PointT>& cloud)
+{
+  std::size_t point_bytes = 0;
+  for (const pcl::PCLPointField& field : pcl::getFields<PointT> ())
+    if (field.name != "_")
+      point_bytes += pcl::getFieldSize (field.datatype) * field.count;
+  const std::string header = pcl::PCDWriter::generateHeader<PointT> (cloud) + "DATA binary\n";
+  return header.size () + point_bytes * cloud.size ();
+}
+
 /** \brief Compress a point cloud by its symmetry, and restore it.
   *
-  * compress (): for each instance set of the SymmetrySet, the urshape (see UrshapeMode) is
-  * stored once, relative to a per-set origin, quantised to integer multiples of a quarter of
-  * the tolerance (setEncoding), with one 4x4 transform urshape -> instance per instance
-  * (mirrored instances, det = -1, included). Points no instance covers are stored with their
-  * exact float values (NaN points too). Colour is kept when the point type has it (averaged
-  * per urshape cell, exact for uncovered points).
+  * compress (): for each instance set of the SymmetrySet, the urshape (see UrshapeMode; by
+  * default the set's symmetry-based reconstruction, thesis ch. 2.9.3) is stored once,
+  * relative to a per-set origin, quantised to integer multiples of a step (setEncoding: a
+  * quarter of the tolerance, for the reconstructed urshape at most half the set's noise),
+  * with one 4x4 transform urshape -> instance per instance (mirrored instances, det = -1,
+  * included) and which urshape points the instance had (urshapeCoverage ()). Points no
+  * instance covers, and instance points the urshape does not represent (no urshape point of
+  * their instance within the tolerance: a shape that differs there, a wrong transform), are
+  * stored with their exact float values (NaN points too). Colour is kept when the point type
+  * has it (per urshape point from the input, exact for verbatim points).
   *
-  * decompress (): the cloud back, uncovered points bit-identical, covered regions as the
-  * transformed urshape of their instance, with the instance of every point and the
-  * SymmetrySet of the new cloud. With PointXYZL / PointXYZRGBL the label field is set to that
-  * instance id, as in labels.pcd.
+  * decompress (): the cloud back, verbatim points bit-identical, covered regions as the
+  * transformed urshape of their instance (the part the instance had), with the instance of
+  * every point and the SymmetrySet of the new cloud. With PointXYZL / PointXYZRGBL the label
+  * field is set to that instance id, as in labels.pcd.
   *
   * Point types (explicitly instantiated): pcl::PointXYZ, pcl::PointXYZRGB, pcl::PointXYZL,
   * pcl::PointXYZRGBL; other types need PCL_SYMMETRY_NO_PRECOMPILE.
@@ -100,7 +127,7 @@ public:
   using PointCloudConstPtr = typename PointCloud::ConstPtr;
 
   /** Defaults: tolerance 0 (automatic: the median point spacing of the covered points),
-    * UrshapeMode::merged, min support 0, encoding int16 (int32 or float64 when a set is too
+    * UrshapeMode::reconstructed, min support 0, encoding int16 (int32 or float64 when a set is too
     * large for it), colour stored when PointT has colour, unit 1 m. */
   SymmetryCompressor ();
 
@@ -131,9 +158,10 @@ public:
     return symmetry_;
   }
 
-  /** \brief The urshape's sample spacing (metres, local units): the voxel edge of the merged
-    * urshape; quantisation uses a step of tolerance / 4. 0 = automatic (the median spacing of
-    * the covered points).
+  /** \brief The urshape's sample spacing (metres, local units): the voxel edge of the
+    * reconstructed or merged urshape, and the distance within which an instance point counts
+    * as represented; quantisation uses a step of tolerance / 4 (reconstructed: at most half
+    * the noise). 0 = automatic (the median spacing of the covered points).
     * \throws ParameterError when \a tolerance is negative or not finite. */
   void
   setTolerance (double tolerance);
@@ -220,7 +248,7 @@ private:
   PointCloudConstPtr input_;
   SymmetrySet symmetry_;
   double tolerance_ = 0.0;
-  UrshapeMode mode_ = UrshapeMode::merged;
+  UrshapeMode mode_ = UrshapeMode::reconstructed;
   double min_support_ = 0.0;
   PsymEncoding encoding_ = PsymEncoding::int16;
   bool store_color_;

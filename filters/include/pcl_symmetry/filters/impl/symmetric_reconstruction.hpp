@@ -311,42 +311,16 @@ SymmetricReconstruction<PointT>::reconstruct () const
         continue;
 
       // 4. Resample: one point per occupied voxel of the target spacing.
-      std::map<std::array<long, 3>, std::pair<Eigen::Vector3d, int>> cells;
-      std::map<std::array<long, 3>, int> cell_source;  // a kept point in the cell
-      for (std::size_t k = 0; k < kept.size (); ++k) {
-        if (!projected[k].valid)
-          continue;
-        const Eigen::Vector3f& p = projected[k].point;
-        const std::array<long, 3> key{static_cast<long> (std::floor (p.x () / spacing)),
-                                      static_cast<long> (std::floor (p.y () / spacing)),
-                                      static_cast<long> (std::floor (p.z () / spacing))};
-        auto& cell = cells[key];
-        if (cell.second == 0) {
-          cell.first.setZero ();
-          cell_source[key] = static_cast<int> (k);
-        }
-        cell.first += p.template cast<double> ();
-        ++cell.second;
-      }
-      std::vector<Eigen::Vector3f> centroids;
-      std::vector<int> centroid_source;
-      for (const auto& [key, cell] : cells) {
-        centroids.push_back ((cell.first / cell.second).template cast<float> ());
-        centroid_source.push_back (cell_source[key]);
-      }
-      const std::vector<SurfaceSample> resampled =
-          projectOntoSurface (kept_tree, centroids, options);
+      const std::vector<SurfaceSample> resampled = resampleSurface (
+          kept_tree, projected, spacing, 3.0 * std::max (noise, 0.003 * s0), options);
       std::vector<Eigen::Vector3f> surface, surface_normal;
       std::vector<int> surface_source;  // index into urshape
       std::vector<PointKdTree::Match> found;
-      for (std::size_t c = 0; c < resampled.size (); ++c) {
-        const SurfaceSample& sample = resampled[c];
-        if (!sample.valid || sample.residual > 3.0 * std::max (noise, 0.003 * s0) ||
-            (sample.point - centroids[c]).norm () > spacing)
-          continue;
+      for (const SurfaceSample& sample : resampled) {
         // Fields and normal orientation from the nearest kept point.
-        kept_tree.nearestKSearch (sample.point, 1, found);
-        const int nearest = found.empty () ? centroid_source[c] : static_cast<int> (found[0].first);
+        if (kept_tree.nearestKSearch (sample.point, 1, found) == 0)
+          continue;
+        const int nearest = static_cast<int> (found[0].first);
         const int urshape_index = kept_of[static_cast<std::size_t> (nearest)];
         Eigen::Vector3f normal_u = sample.normal;
         const Eigen::Vector3f reference = urshape_input_normal (urshape_index);

@@ -9,6 +9,7 @@
 #include <pcl/console/print.h>
 #include <pcl/point_types.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <exception>
@@ -121,6 +122,7 @@ SymmetryCompressor<PointT>::compress () const
   data.unit_in_metres = unit_in_metres_;
   data.num_input_points = n;
   data.has_color = color;
+  std::vector<int> unrepresented; // input indices, set by set
   try {
     UrshapeOptions options;
     options.voxel_size = tolerance;
@@ -130,13 +132,29 @@ SymmetryCompressor<PointT>::compress () const
     for (const InstanceSet& set : symmetry_.instance_sets) {
       data.urshapes.push_back (
           buildUrshape (set, positions, color ? &rgb : nullptr, options));
-      result.num_urshape_points += data.urshapes.back ().points.size ();
-      for (const Instance& instance : set.instances) {
+      const PsymUrshape& urshape = data.urshapes.back ();
+      result.num_urshape_points += urshape.points.size ();
+      // Each instance gets back the urshape surface it had; its points the urshape does not
+      // represent stay verbatim.
+      UrshapeCoverage coverage;
+      const bool has_points = std::any_of (set.instances.begin (), set.instances.end (),
+                                           [] (const Instance& i) { return !i.point_indices.empty (); });
+      if (has_points)
+        coverage = urshapeCoverage (set, positions, urshape, tolerance);
+      for (const int index : coverage.unrepresented)
+        covered[static_cast<std::size_t> (index)] = false;
+      result.num_unrepresented += coverage.unrepresented.size ();
+      unrepresented.insert (unrepresented.end (), coverage.unrepresented.begin (),
+                            coverage.unrepresented.end ());
+      for (std::size_t k = 0; k < set.instances.size (); ++k) {
+        const Instance& instance = set.instances[k];
         PsymInstance record;
         record.set_id = static_cast<std::uint32_t> (set.id);
         record.instance_id = static_cast<std::uint32_t> (instance.id);
         record.score = instance.score;
         record.transform = instance.transform;
+        record.restore = has_points ? coverage.restore[k]
+                                    : std::vector<std::uint8_t> (urshape.points.size (), 0);
         data.instances.push_back (record);
       }
     }
@@ -147,11 +165,30 @@ SymmetryCompressor<PointT>::compress () const
     return result;
   }
 
+  // Uncovered points in input order; an unrepresented instance point is listed with its
+  // instance by its place among them.
+  std::vector<std::int64_t> record_of (unrepresented.empty () ? 0 : n, -1);
+  {
+    std::size_t r = 0;
+    for (const InstanceSet& set : symmetry_.instance_sets)
+      for (const Instance& instance : set.instances) {
+        if (!unrepresented.empty ())
+          for (const int index : instance.point_indices)
+            record_of[static_cast<std::size_t> (index)] = static_cast<std::int64_t> (r);
+        ++r;
+      }
+  }
+  std::vector<char> is_unrepresented (unrepresented.empty () ? 0 : n, 0);
+  for (const int index : unrepresented)
+    is_unrepresented[static_cast<std::size_t> (index)] = 1;
   for (std::size_t i = 0; i < n; ++i) {
     if (covered[i]) {
       ++result.num_covered;
       continue;
     }
+    if (!is_unrepresented.empty () && is_unrepresented[i])
+      data.instances[static_cast<std::size_t> (record_of[i])].verbatim.push_back (
+          data.numUncovered ());
     const PointT& p = (*input_)[i];
     data.uncovered_xyz.insert (data.uncovered_xyz.end (), {p.x, p.y, p.z});
     if (color)
@@ -193,7 +230,17 @@ SymmetryCompressor<PointT>::decompress (const PsymData& data)
                  instance.instance_id, instance.set_id);
       return result;
     }
-    total += data.urshapes[found->second].points.size ();
+    const std::size_t size = data.urshapes[found->second].points.size ();
+    if (!instance.restore.empty () && instance.restore.size () != size) {
+      PCL_ERROR ("%s instance %u: %zu restore flags for an urshape of %zu points\n", where,
+                 instance.instance_id, instance.restore.size (), size);
+      return result;
+    }
+    total += instance.restore.empty ()
+                 ? size
+                 : static_cast<std::size_t> (std::count_if (instance.restore.begin (),
+                                                            instance.restore.end (),
+                                                            [] (std::uint8_t r) { return r != 0; }));
   }
 
   PointCloud& cloud = *result.cloud;
@@ -227,6 +274,25 @@ SymmetryCompressor<PointT>::decompress (const PsymData& data)
   }
   result.num_uncovered = num_uncovered;
 
+  // Verbatim instance points: checked, then labelled with their instance.
+  std::vector<std::uint32_t> verbatim_id (num_uncovered, 0);
+  for (const PsymInstance& record : data.instances)
+    for (const std::uint64_t v : record.verbatim) {
+      if (v >= num_uncovered || verbatim_id[v] != 0) {
+        PCL_ERROR ("%s instance %u: verbatim point %llu is %s\n", where, record.instance_id,
+                   static_cast<unsigned long long> (v),
+                   v >= num_uncovered ? "not an uncovered point" : "listed twice");
+        return DecompressionResult<PointT> ();
+      }
+      verbatim_id[v] = record.instance_id;
+    }
+  for (std::size_t v = 0; v < num_uncovered; ++v)
+    if (verbatim_id[v] != 0) {
+      result.instance_ids[v] = verbatim_id[v];
+      if constexpr (pcl::traits::has_label_v<PointT>)
+        cloud[v].label = verbatim_id[v];
+    }
+
   SymmetrySet& symmetry = result.symmetry;
   symmetry.offset = data.offset;
   symmetry.producer = "pcl_symmetry::SymmetryCompressor::decompress";
@@ -243,8 +309,12 @@ SymmetryCompressor<PointT>::decompress (const PsymData& data)
     instance.id = static_cast<int> (record.instance_id);
     instance.transform = record.transform;
     instance.score = record.score;
-    instance.point_indices.reserve (urshape.points.size ());
+    instance.point_indices.reserve (urshape.points.size () + record.verbatim.size ());
+    for (const std::uint64_t v : record.verbatim)
+      instance.point_indices.push_back (static_cast<int> (v));
     for (std::size_t j = 0; j < urshape.points.size (); ++j) {
+      if (!record.restore.empty () && record.restore[j] == 0)
+        continue;
       const Eigen::Vector3d q = record.transform.topLeftCorner<3, 3> () * urshape.points[j] +
                                 record.transform.topRightCorner<3, 1> ();
       instance.point_indices.push_back (static_cast<int> (cloud.size ()));
