@@ -617,5 +617,29 @@ splitCommas (const std::string& text)
   return parts;
 }
 
+int
+parseOptions (int argc, char** argv, const char* program, const std::string& usage,
+              const std::map<std::string, std::string*>& values)
+{
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--help") {
+      std::printf ("%s", usage.c_str ());
+      return 0;
+    }
+    const auto found = values.find (arg);
+    if (found == values.end ()) {
+      std::fprintf (stderr, "%s: unknown option %s (see --help)\n", program, arg.c_str ());
+      return 2;
+    }
+    if (i + 1 >= argc) {
+      std::fprintf (stderr, "%s: %s needs a value\n", program, arg.c_str ());
+      return 2;
+    }
+    *found->second = argv[++i];
+  }
+  return -1;
+}
+
 } // namespace bench
 } // namespace pcl_symmetry

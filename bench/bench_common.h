@@ -15,6 +15,7 @@
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
+#include <map>
 #include <random>
 #include <string>
 #include <vector>
@@ -66,6 +67,14 @@ realScanFiles ();
 /** The non-empty parts of a comma-separated command-line list ("a,b,,c" -> a, b, c). */
 std::vector<std::string>
 splitCommas (const std::string& text);
+
+/** \brief Parse "--name value" pairs into \a values (name -> where its text goes).
+  * \return -1 to go on; else the exit code: 0 after printing \a usage for --help, 2 after a
+  *         one-line error on stderr (prefixed by \a program) for an unknown option or a
+  *         missing value. */
+int
+parseOptions (int argc, char** argv, const char* program, const std::string& usage,
+              const std::map<std::string, std::string*>& values);
 
 /** \return the median distance (metres) from a point to its nearest neighbour, over
   * \a samples points drawn with \a seed (all points when the cloud is smaller). */

@@ -354,32 +354,15 @@ main (int argc, char** argv)
   std::string scenes = "facade_250k,facade_1m,nuist_building_1,nuist_building_2,cgal_building";
   std::string data = PCL_SYMMETRY_BENCH_DATA_DIR;
   std::string factor_list = "0.5,1,2";
-  int threads = 2;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "--help") {
-      std::printf ("usage: bench_compression [--scenes LIST] [--factors LIST] [--data DIR] "
-                   "[--threads N]\n  --factors: urshape tolerances as multiples of the "
-                   "automatic one (default 0.5,1,2)\n");
-      return 0;
-    }
-    if (i + 1 >= argc) {
-      std::fprintf (stderr, "bench_compression: %s needs a value\n", arg.c_str ());
-      return 2;
-    }
-    if (arg == "--scenes")
-      scenes = argv[++i];
-    else if (arg == "--factors")
-      factor_list = argv[++i];
-    else if (arg == "--data")
-      data = argv[++i];
-    else if (arg == "--threads")
-      threads = std::atoi (argv[++i]);
-    else {
-      std::fprintf (stderr, "bench_compression: unknown option %s\n", arg.c_str ());
-      return 2;
-    }
-  }
+  std::string threads_text = "2";
+  const int exit_code = pcl_symmetry::bench::parseOptions (
+      argc, argv, "bench_compression",
+      "usage: bench_compression [--scenes LIST] [--factors LIST] [--data DIR] [--threads N]\n"
+      "  --factors: urshape tolerances as multiples of the automatic one (default 0.5,1,2)\n",
+      {{"--scenes", &scenes}, {"--factors", &factor_list}, {"--data", &data}, {"--threads", &threads_text}});
+  if (exit_code >= 0)
+    return exit_code;
+  const int threads = std::atoi (threads_text.c_str ());
   std::vector<double> factors;
   for (const std::string& factor : pcl_symmetry::bench::splitCommas (factor_list)) {
     const double value = std::atof (factor.c_str ());

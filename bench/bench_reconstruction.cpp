@@ -29,6 +29,7 @@
   *                         cgal_building] [--data DIR] [--threads N]
   */
 
+#include "bench_common.h"
 #include "labelled_symmetry.h"
 
 #define PCL_NO_PRECOMPILE
@@ -548,28 +549,14 @@ main (int argc, char** argv)
 {
   std::string scenes = "facade_250k,facade_1m,nuist_building_1,nuist_building_2,cgal_building";
   std::string data = PCL_SYMMETRY_BENCH_DATA_DIR;
-  int threads = 2;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "--help") {
-      std::printf ("usage: bench_reconstruction [--scenes LIST] [--data DIR] [--threads N]\n");
-      return 0;
-    }
-    if (i + 1 >= argc) {
-      std::fprintf (stderr, "bench_reconstruction: %s needs a value\n", arg.c_str ());
-      return 2;
-    }
-    if (arg == "--scenes")
-      scenes = argv[++i];
-    else if (arg == "--data")
-      data = argv[++i];
-    else if (arg == "--threads")
-      threads = std::atoi (argv[++i]);
-    else {
-      std::fprintf (stderr, "bench_reconstruction: unknown option %s\n", arg.c_str ());
-      return 2;
-    }
-  }
+  std::string threads_text = "2";
+  const int exit_code = pcl_symmetry::bench::parseOptions (
+      argc, argv, "bench_reconstruction",
+      "usage: bench_reconstruction [--scenes LIST] [--data DIR] [--threads N]\n",
+      {{"--scenes", &scenes}, {"--data", &data}, {"--threads", &threads_text}});
+  if (exit_code >= 0)
+    return exit_code;
+  const int threads = std::atoi (threads_text.c_str ());
   omp_set_num_threads (std::max (1, threads));
   std::stringstream list (scenes);
   std::string scene;
