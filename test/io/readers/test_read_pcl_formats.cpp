@@ -297,6 +297,12 @@ TEST (ReadPcd, Errors)
   EXPECT_INPUT_ERROR (readScan (path), path, "PCD data begins with \"FIELDS\"");
   path = writeIn (dir, "data_like_width.pcd", binary_header + "\n# x\nWIDTH 5" + std::string (14, '\0'));
   EXPECT_INPUT_ERROR (readScan (path), path, "PCD data begins with \"WIDTH\"");
+  // PCL trims every isspace character off a line first: vertical tabs before a '#' make a
+  // comment of it too, and of spaces and form feeds before an entry the entry.
+  path = writeIn (dir, "data_vt_comment.pcd", binary_header + "\v\v# x\nPOINTS 1\n" + std::string (10, '\0'));
+  EXPECT_INPUT_ERROR (readScan (path), path, "PCD data begins with \"POINTS\"");
+  path = writeIn (dir, "data_ff_entry.pcd", binary_header + " \fCOLUMNS x" + std::string (14, '\0'));
+  EXPECT_INPUT_ERROR (readScan (path), path, "PCD data begins with \"FIELDS\"");
   path = writeIn (dir, "data_with_word.pcd", binary_header + std::string (4, '\0') + "WIDTH 55" + std::string (12, '\0'));
   EXPECT_EQ (readScan (path).cloud->size (), 2u);
 

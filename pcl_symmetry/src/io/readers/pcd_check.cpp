@@ -69,7 +69,10 @@ entryName (std::string_view keyword)
 /** PCL's PCD reader goes on reading header entries after DATA, skipping empty and comment
   * lines, until a line does not begin with an entry name (found by fuzz/fuzz_pcd: binary data
   * that began with "COLUMNS" was read as a second FIELDS line, and the reader then used freed
-  * memory). Refuses data that begins so; \a pos is where the data starts. */
+  * memory). Refuses data that begins so; \a pos is where the data starts. PCL trims each line
+  * of white space as std::isspace has it (vertical tab and form feed too) before it looks at
+  * it: data that began with vertical tabs and a '#' was a comment to it, and the next lines
+  * were header lines again (found by fuzz/fuzz_pcd). */
 void
 checkDataStart (std::string_view head, std::size_t pos, const std::string& path)
 {
@@ -80,6 +83,10 @@ checkDataStart (std::string_view head, std::size_t pos, const std::string& path)
       continue; // PCL skips an empty line and a comment, and reads the next line
     if (line.empty ())
       return;
+    const std::size_t first_kept = line.find_first_not_of (" \t\n\v\f\r");
+    if (first_kept == std::string_view::npos)
+      continue; // all white space: nothing PCL could stop at; look at the next line
+    line.remove_prefix (first_kept);
     if (line[0] == '#')
       continue;
     const std::size_t end = line.find_first_of (" \t\r");
