@@ -979,6 +979,9 @@ private:
       if (flags & 1) {
         const auto found = urshape_size.find (instance.set_id);
         const std::size_t n = found == urshape_size.end () ? 0 : found->second;
+        // A writer gives restore bits only for points: none would read back as "all".
+        if (n == 0)
+          fail (what + ": restore bits for an urshape without points");
         need (reader, (n + 7) / 8, 1, label + " restore bits");
         const char* bits = reader.take ((n + 7) / 8);
         instance.restore.resize (n);

@@ -1064,6 +1064,15 @@ TEST (PsymFormat, InstanceExtentsRoundTripAndBadOnesAreRefused)
   EXPECT_EQ (decodeError (with (extentPayload (1, 1, 0x04, 1, std::uint64_t (1) << 63))),
              extn + "instance 2 (id 7): verbatim point 1 is not an uncovered point above the "
                     "previous one");
+  // Restore bits for an urshape without points: never written (no flags would mean "all").
+  PsymData empty_urshape = extentData ();
+  empty_urshape.urshapes[1].points.clear ();
+  const std::string empty_bytes = pcl_symmetry::encodePsym (empty_urshape);
+  std::string raw = pcl_symmetry::decodePsymPayload (pcl_symmetry::readPsymPayloadHeader (
+      payloadOf (empty_bytes, "EXTN").data (), payloadOf (empty_bytes, "EXTN").size ()));
+  raw[16 + 3 + 16 + 4] = 1; // instance 7's flags: after records of 16 + 3 and 16 bytes, and its id
+  EXPECT_EQ (decodeError (withPayload (empty_bytes, "EXTN", pcl_symmetry::encodePsymPayload (raw))),
+             extn + "instance 2 (id 7): restore bits for an urshape without points");
   // A record cut short.
   std::string cut = extentPayload (1, 1, 0x04, 1, 2);
   cut.resize (cut.size () - 8);
