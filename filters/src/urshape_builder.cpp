@@ -193,8 +193,9 @@ reconstructedSamples (const InstanceSet& set, const std::vector<Eigen::Vector3f>
   projection.radius = 2.0 * s0;
   projection.residual_scale = std::max (2.5 * noise, 0.01 * s0);
   // The voxel centroids of the merged points, projected onto their surface: one projection per
-  // urshape sample (projecting every point first, as the reconstruction's denoising does,
-  // costs 3-15 x more and moves the samples by less than the quantisation).
+  // urshape sample. Projecting every point first, as the reconstruction's denoising does, took
+  // 4-5 x longer on the detector's 250k facade (its effect on the error was not measured
+  // apart from the quantisation step, which changed with it).
   std::vector<SurfaceSample> merged (kept.size ());
   for (std::size_t i = 0; i < kept.size (); ++i) {
     merged[i].point = kept[i];
