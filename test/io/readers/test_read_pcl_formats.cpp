@@ -568,6 +568,14 @@ TEST (ReadPly, LayoutsPclGetsWrongAreRefused)
   path = writeIn (dir, "grid.ply", "ply\nformat ascii 1.0\nobj_info num_cols 100000\nobj_info num_rows 100000\n" +
                                   xyz + "end_header\n0 0 0\n");
   EXPECT_INPUT_ERROR (readScan (path), path, "obj_info num_cols x num_rows (100000 x 100000)");
+  // PCL's obj_info callback splits the whole line at spaces and tabs and asserts that the
+  // first piece is "obj_info": white space before it aborted the process.
+  path = writeIn (dir, "indented.ply", "ply\nformat ascii 1.0\n\t obj_info num_cols 1\n" + xyz + "end_header\n0 0 0\n");
+  EXPECT_INPUT_ERROR (readScan (path), path, "PLY header line 3: white space before obj_info");
+  // PCL reads the size from pieces cut at spaces and tabs only: "num_cols\v5" is no size to it.
+  path = writeIn (dir, "vtab.ply", "ply\nformat ascii 1.0\nobj_info num_cols\v100000\nobj_info num_rows 100000\n" +
+                                  xyz + "end_header\n0 0 0\n");
+  EXPECT_EQ (readScan (path).cloud->size (), 1u);
 
   // The supported colour layout, with alpha, still reads.
   path = writeIn (dir, "rgba.ply", ply ("ascii", xyz + "property uchar red\nproperty uchar green\n"

@@ -6,6 +6,7 @@
 #include <pcl_symmetry/common/errors.h>
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <limits>
 #include <string_view>
@@ -18,6 +19,42 @@ namespace {
 
 /** Longest header we accept: real headers are a few hundred bytes, comments included. */
 constexpr std::uintmax_t max_header_bytes = std::uintmax_t (1) << 20;
+
+/** Split \a line at any of \a separators, runs of them counting as one, the way
+  * boost::split with token_compress_on does (an empty first piece when the line starts with
+  * a separator). */
+void
+splitAt (std::string_view line, std::string_view separators, std::vector<std::string_view>& pieces)
+{
+  pieces.clear ();
+  std::size_t begin = 0;
+  while (true)
+  {
+    const std::size_t end = line.find_first_of (separators, begin);
+    pieces.push_back (line.substr (begin, end == std::string_view::npos ? std::string_view::npos : end - begin));
+    if (end == std::string_view::npos)
+      return;
+    begin = line.find_first_not_of (separators, end);
+    if (begin == std::string_view::npos)
+    {
+      pieces.emplace_back ();
+      return;
+    }
+  }
+}
+
+/** The value std::atoi () reads from \a text: leading white space, a sign, then digits. */
+long long
+atoiValue (std::string_view text)
+{
+  while (!text.empty () && std::isspace (static_cast<unsigned char> (text.front ())))
+    text.remove_prefix (1);
+  if (!text.empty () && text.front () == '+')
+    text.remove_prefix (1);
+  long long value = 0;
+  std::from_chars (text.data (), text.data () + text.size (), value);
+  return (value);
+}
 
 struct PlyType
 {
@@ -94,6 +131,7 @@ parseHeader (std::string_view head, std::uintmax_t file_size, const std::string&
   std::size_t line_number = 0;
   std::string_view line;
   std::vector<std::string_view> tokens;
+  std::vector<std::string_view> pcl_tokens;
   bool has_format = false;
   bool ended = false;
   while (!ended && nextLfLine (head, pos, line))
@@ -179,14 +217,19 @@ parseHeader (std::string_view head, std::uintmax_t file_size, const std::string&
     {
       ended = true;
     }
-    else if (keyword == "obj_info" && tokens.size () >= 3 &&
-             (tokens[1] == "num_cols" || tokens[1] == "num_rows"))
+    else if (keyword == "obj_info")
     {
-      // PCL sets the cloud size from these with atoi () (a negative value wraps around).
-      long long value = 0;
-      std::from_chars (tokens[2].data (), tokens[2].data () + tokens[2].size (), value);
-      const auto size = static_cast<std::uint32_t> (value);
-      (tokens[1] == "num_cols" ? header.pcl_width : header.pcl_height) = size;
+      // PCL's reader hands the whole line to a callback that splits it at spaces and tabs only
+      // and asserts that the first piece is "obj_info": it aborts on white space before it.
+      if (line.substr (0, 8) != "obj_info")
+        fail (line_number, "white space before obj_info (PCL's PLY reader aborts on it)");
+      splitAt (line, " \t", pcl_tokens);
+      if (pcl_tokens.size () >= 3 && (pcl_tokens[1] == "num_cols" || pcl_tokens[1] == "num_rows"))
+      {
+        // PCL sets the cloud size from these with atoi () (a negative value wraps around).
+        const auto size = static_cast<std::uint32_t> (atoiValue (pcl_tokens[2]));
+        (pcl_tokens[1] == "num_cols" ? header.pcl_width : header.pcl_height) = size;
+      }
     }
     // comment, other obj_info lines and unknown keywords are ignored, as PCL does.
   }
