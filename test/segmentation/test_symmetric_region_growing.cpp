@@ -803,6 +803,80 @@ TEST (SymmetricRegionGrowing, SetCompletionFindsTheInstanceTheMatchingMissed)
   EXPECT_EQ (without.statistics.completed_instances, 0u);
 }
 
+TEST (SymmetricRegionGrowing, NestedSetIsRemovedAndTheLargerSetGrowsThere)
+{
+  // Four box-like bumps in a row, matched as set A on points near their corners; set B pairs
+  // copies 1 and 2 again on points near their tops, moved by A's own motion: A's symmetry
+  // seen a second time, inside A's pattern. Set C pairs two L-shaped bumps elsewhere with the
+  // same motion: a symmetry of its own. B goes, C stays, and A grows over all four copies.
+  const std::vector<Eigen::Matrix4d> a_places = {translated (0, 0, 0), translated (1.2, 0.02, 0.0),
+                                                 translated (2.4, -0.01, 0.02), translated (3.6, 0.03, 0.0)};
+  const std::vector<Eigen::Matrix4d> c_places = {translated (0.0, 1.3, 0.0), translated (1.2, 1.3, 0.0)};
+  const Scene a_scene = piecesScene (symmetricBump (), a_places, kPieceSpacing, 14);
+  const Scene c_scene = piecesScene (lShapedBump (), c_places, kPieceSpacing, 15);
+  Scene scene = a_scene;
+  *scene.cloud += *c_scene.cloud;
+  *scene.normals += *c_scene.normals;
+  scene.truth.num_input_points = scene.cloud->size ();
+
+  // A set of \a placements' copies of \a piece, urshape = the first copy, with the scene points
+  // nearest to the images of \a features (piece frame) as seeds.
+  const auto matchedSet = [&scene] (int id, const Piece& piece, const std::vector<Eigen::Matrix4d>& placements,
+                                    const std::vector<Eigen::Vector2d>& features) {
+    pcl_symmetry::InstanceSet set;
+    set.id = id;
+    for (std::size_t c = 0; c < placements.size (); ++c) {
+      pcl_symmetry::Instance instance;
+      instance.id = 10 * id + static_cast<int> (c);
+      instance.transform = placements[c] * placements.front ().inverse ();
+      for (const Eigen::Vector2d& f : features) {
+        const Eigen::Vector3d p = placements[c].topLeftCorner<3, 3> () * piece.point (f.x (), f.y ()) +
+                                  placements[c].topRightCorner<3, 1> ();
+        int best = -1;
+        double best_distance = std::numeric_limits<double>::max ();
+        for (std::size_t i = 0; i < scene.cloud->size (); ++i) {
+          const double d = ((*scene.cloud)[i].getVector3fMap ().cast<double> () - p).norm ();
+          if (d < best_distance) {
+            best_distance = d;
+            best = static_cast<int> (i);
+          }
+        }
+        instance.feature_indices.push_back (best);
+      }
+      set.instances.push_back (instance);
+    }
+    return set;
+  };
+  SymmetrySet seeds;
+  seeds.num_input_points = scene.cloud->size ();
+  seeds.instance_sets.push_back (matchedSet (1, symmetricBump (), a_places,
+                                             {{-0.26, -0.17}, {0.26, -0.17}, {-0.26, 0.17}, {0.24, 0.18}}));
+  seeds.instance_sets.push_back (matchedSet (2, symmetricBump (), {a_places[1], a_places[2]},
+                                             {{-0.05, -0.04}, {0.06, -0.03}, {0.0, 0.05}, {0.03, 0.02}}));
+  seeds.instance_sets.push_back (matchedSet (3, lShapedBump (), c_places,
+                                             {{0.15, -0.125}, {0.0, -0.2}, {-0.25, 0.2}, {-0.25, -0.15}}));
+
+  pcl_symmetry::RegionGrowingParameters parameters;
+  parameters.method = GrowingMethod::point_wise;
+  const Grown grown = growWithParameters (scene, seeds, parameters);
+  EXPECT_EQ (grown.statistics.nested_sets, 1u);
+  EXPECT_EQ (grown.result.validate (scene.cloud->size ()), "");
+  ASSERT_EQ (grown.result.instance_sets.size (), 2u);
+  EXPECT_EQ (grown.result.instance_sets[0].id, 1);
+  EXPECT_EQ (grown.result.instance_sets[1].id, 3);
+  ASSERT_EQ (grown.result.instance_sets[0].instances.size (), 4u);
+  for (std::size_t j = 0; j < 4; ++j)
+    EXPECT_GE (coveredShare (scene, grown.result, j), 0.9) << "copy " << j;
+
+  // Kept, set 2 grows in copies 1 and 2 first and holds points there.
+  parameters.remove_nested_sets = false;
+  const Grown kept = growWithParameters (scene, seeds, parameters);
+  EXPECT_EQ (kept.statistics.nested_sets, 0u);
+  ASSERT_EQ (kept.result.instance_sets.size (), 3u);
+  EXPECT_EQ (kept.result.instance_sets[1].id, 2);
+  EXPECT_GT (kept.result.instance_sets[1].instances[0].point_indices.size (), 0u);
+}
+
 TEST (SymmetricRegionGrowing, BadInputGivesEmptyRegions)
 {
   pcl::console::setVerbosityLevel (pcl::console::L_ALWAYS);

@@ -316,6 +316,10 @@ fields ()
         wholeField ("growing.verify_below_seeds",
                     [] (auto& p) -> auto& { return p.growing.verify_below_seeds; }, non_negative,
                     "Check instances of fewer seeds on the data around them; 0 = none"),
+        booleanField ("growing.remove_nested_sets",
+                      [] (auto& p) -> auto& { return p.growing.remove_nested_sets; },
+                      "After the first pass, remove each set that repeats a larger set's "
+                      "symmetry inside the larger set's regions"),
         booleanField ("growing.complete_sets",
                       [] (auto& p) -> auto& { return p.growing.complete_sets; },
                       "After the first pass, add the instances a composition of a set's "

@@ -8,6 +8,7 @@ target_sources(pcl_symmetry PRIVATE
   region_alignment.cpp
   seed_alignment.cpp
   weak_instance_check.cpp
+  nested_sets.cpp
   set_completion.cpp
   transform_refinement.cpp
   point_residuals.cpp

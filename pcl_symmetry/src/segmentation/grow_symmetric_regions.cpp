@@ -279,9 +279,12 @@ growSymmetricRegions (const GrowingInput& input, const SymmetrySet& seeds,
     const bool dropped = ok && dropUnsupported (context);
     if (ok && parameters.refine_transforms)
       growing_detail::refineTransforms (context);
+    if (ok && parameters.remove_nested_sets)
+      context.statistics.nested_sets = growing_detail::removeNestedSets (context, growing_detail::regionsOf (context));
     if (ok && parameters.complete_sets)
       context.statistics.completed_instances = growing_detail::completeSets (context, growing_detail::regionsOf (context));
-    if (ok && (dropped || parameters.refine_transforms || context.statistics.completed_instances > 0))
+    if (ok && (dropped || parameters.refine_transforms || context.statistics.completed_instances > 0 ||
+               context.statistics.nested_sets > 0))
       grow (context, progress, 0.5, 0.9);  // a cancelled growing keeps what it has
   }
   const std::vector<float> residuals = growing_detail::pointResiduals (context);

@@ -41,6 +41,13 @@ growOnGrid (Context& context, const GrowingProgress& progress);
 void
 refineTransforms (Context& context);
 
+/** Ch. 2.4.5, after the first pass and the refinement: stop growing every set that repeats a
+  * larger set's symmetry inside the larger set's pattern (its instances lie there and its
+  * motions are the larger set's), freeing its points of \a region (per instance, from the
+  * first pass) for the second pass. \return how many sets were removed. */
+std::size_t
+removeNestedSets (Context& context, const std::vector<std::vector<int>>& region);
+
 /** Ch. 2.4.5, second stage, after the first pass: add to each set the instances the matching
   * missed, where a composition T_a T_b^-1 T_c of its members maps the reference's \a region
   * (per instance, from the first pass) onto free data as well as its members do. New

@@ -116,6 +116,12 @@ struct PCL_SYMMETRY_EXPORT RegionGrowingParameters
     * ways; the keypoints cannot tell which is meant). */
   bool refine_transforms = true;
 
+  /** After the first pass, remove every set that repeats a larger set's symmetry where the
+    * larger set's pattern lies (its instances inside the larger set's regions, its motions
+    * T_k T_0^-1 among the larger set's): "multiple classes of the same geometry" (ch. 2.4.5).
+    * Growing first in its places, such a set stops the larger one there. */
+  bool remove_nested_sets = true;
+
   /** Set completion (ch. 2.4.5, second stage: search the found pattern in the remaining data):
     * after the first pass, wherever a composition T_a T_b^-1 T_c of a set's transforms maps
     * the reference's region onto data no instance holds, and explains it as well as the
@@ -173,6 +179,8 @@ struct PCL_SYMMETRY_EXPORT GrowingStatistics
   std::size_t split_sets = 0;
   /** Instances the set completion added. */
   std::size_t completed_instances = 0;
+  /** Sets removed as a larger set's symmetry seen again (remove_nested_sets). */
+  std::size_t nested_sets = 0;
 };
 
 } // namespace pcl_symmetry

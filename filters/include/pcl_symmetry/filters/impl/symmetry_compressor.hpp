@@ -166,28 +166,28 @@ SymmetryCompressor<PointT>::compress () const
   }
 
   // Uncovered points in input order; an unrepresented instance point is listed with its
-  // instance by its place among them.
-  std::vector<std::int64_t> record_of (unrepresented.empty () ? 0 : n, -1);
-  {
-    std::size_t r = 0;
+  // instance (record) by its place among them. Instances are disjoint, so each unrepresented
+  // point gets the one record whose points hold it.
+  std::vector<std::int64_t> verbatim_record (unrepresented.empty () ? 0 : n, -1);
+  if (!unrepresented.empty ()) {
+    for (const int index : unrepresented)
+      verbatim_record[static_cast<std::size_t> (index)] = 0;
+    std::int64_t r = 0;
     for (const InstanceSet& set : symmetry_.instance_sets)
       for (const Instance& instance : set.instances) {
-        if (!unrepresented.empty ())
-          for (const int index : instance.point_indices)
-            record_of[static_cast<std::size_t> (index)] = static_cast<std::int64_t> (r);
+        for (const int index : instance.point_indices)
+          if (verbatim_record[static_cast<std::size_t> (index)] >= 0)
+            verbatim_record[static_cast<std::size_t> (index)] = r;
         ++r;
       }
   }
-  std::vector<char> is_unrepresented (unrepresented.empty () ? 0 : n, 0);
-  for (const int index : unrepresented)
-    is_unrepresented[static_cast<std::size_t> (index)] = 1;
   for (std::size_t i = 0; i < n; ++i) {
     if (covered[i]) {
       ++result.num_covered;
       continue;
     }
-    if (!is_unrepresented.empty () && is_unrepresented[i])
-      data.instances[static_cast<std::size_t> (record_of[i])].verbatim.push_back (
+    if (!verbatim_record.empty () && verbatim_record[i] >= 0)
+      data.instances[static_cast<std::size_t> (verbatim_record[i])].verbatim.push_back (
           data.numUncovered ());
     const PointT& p = (*input_)[i];
     data.uncovered_xyz.insert (data.uncovered_xyz.end (), {p.x, p.y, p.z});
