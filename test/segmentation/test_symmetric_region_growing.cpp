@@ -803,6 +803,42 @@ TEST (SymmetricRegionGrowing, SetCompletionFindsTheInstanceTheMatchingMissed)
   EXPECT_EQ (without.statistics.completed_instances, 0u);
 }
 
+TEST (SymmetricRegionGrowing, SetCompletionReplacesAWrongTransform)
+{
+  // Four L-shaped bumps in a row; the matching gave the fourth a transform turned by 90
+  // degrees about its centre, which neither the seed alignment nor ICP undoes. Its region
+  // explains the reference clearly worse than the others'; the composition T_2 T_1^-1 T_2
+  // explains that place as well as they do, and replaces the transform (same instance id).
+  const std::vector<Eigen::Matrix4d> placements = {translated (0, 0, 0), translated (1.2, 0.03, 0.0),
+                                                   translated (2.4, 0.06, 0.0), translated (3.6, 0.09, 0.0)};
+  const Scene scene = piecesScene (lShapedBump (), placements, kPieceSpacing, 16);
+  const Piece piece = lShapedBump ();
+  const std::vector<Eigen::Vector3d> features = {piece.point (0.15, -0.125), piece.point (0.0, -0.2),
+                                                 piece.point (-0.25, 0.2), piece.point (-0.25, -0.15)};
+  std::vector<Eigen::Matrix4d> given = placements;
+  Eigen::Matrix4d turn = Eigen::Matrix4d::Identity ();
+  turn.topLeftCorner<3, 3> () = Eigen::AngleAxisd (M_PI / 2.0, Eigen::Vector3d::UnitZ ()).toRotationMatrix ();
+  given[3] = placements[3] * turn;
+  const SymmetrySet seeds = seedsWithTransforms (scene, given, features);
+  const auto& reference = scene.truth.instance_sets.front ().instances.front ().point_indices;
+  ASSERT_GT (transformError (scene, reference, given[3], placements[3]), 0.2);
+
+  pcl_symmetry::RegionGrowingParameters parameters;
+  parameters.method = GrowingMethod::point_wise;
+  const Grown grown = growWithParameters (scene, seeds, parameters);
+  print ("four in a row, the fourth turned", score (scene, grown.result), grown);
+  std::cout << "  replaced " << grown.statistics.replaced_transforms << ", completed "
+            << grown.statistics.completed_instances << std::endl;
+  ASSERT_EQ (grown.result.instance_sets.size (), 1u);
+  const auto& instances = grown.result.instance_sets.front ().instances;
+  ASSERT_EQ (instances.size (), 4u);
+  EXPECT_EQ (grown.statistics.replaced_transforms, 1u);
+  EXPECT_EQ (grown.statistics.completed_instances, 0u);
+  EXPECT_EQ (instances[3].id, 4);
+  EXPECT_LT (transformError (scene, reference, instances[3].transform, placements[3]), 0.2 * kPieceSpacing);
+  EXPECT_GE (coveredShare (scene, grown.result, 3), 0.9);
+}
+
 TEST (SymmetricRegionGrowing, NestedSetIsRemovedAndTheLargerSetGrowsThere)
 {
   // Four box-like bumps in a row, matched as set A on points near their corners; set B pairs

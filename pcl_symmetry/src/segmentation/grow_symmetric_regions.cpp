@@ -284,7 +284,7 @@ growSymmetricRegions (const GrowingInput& input, const SymmetrySet& seeds,
     if (ok && parameters.complete_sets)
       context.statistics.completed_instances = growing_detail::completeSets (context, growing_detail::regionsOf (context));
     if (ok && (dropped || parameters.refine_transforms || context.statistics.completed_instances > 0 ||
-               context.statistics.nested_sets > 0))
+               context.statistics.replaced_transforms > 0 || context.statistics.nested_sets > 0))
       grow (context, progress, 0.5, 0.9);  // a cancelled growing keeps what it has
   }
   const std::vector<float> residuals = growing_detail::pointResiduals (context);

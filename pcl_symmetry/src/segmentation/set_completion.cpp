@@ -153,6 +153,21 @@ completeSets (Context& context, const std::vector<std::vector<int>>& region)
     // more than rounding: a fiftieth of the distance tolerance, squared)
     const double floor = 4e-4 * context.tolerances.distance * context.tolerances.distance;
     const double max_residual = kResidualOfMembers * median (residuals) + floor;
+    // Members whose transform explains the reference region clearly worse than the set's do
+    // (a wrong rotation the alignment could not undo): a composition that explains their
+    // place as well as the members do replaces their transform. Their anchors and points do
+    // not block candidates.
+    std::vector<int> replaceable;  // by member index, the instance, or -1
+    std::vector<Eigen::Vector3f> kept_anchors;
+    for (std::size_t i = 0; i < members.size (); ++i) {
+      const bool bad = i > 0 && (shares[i] < min_share || residuals[i] > max_residual);
+      replaceable.push_back (bad ? members[i] : -1);
+      if (!bad)
+        kept_anchors.push_back (anchors[i]);
+    }
+    const auto isReplaceable = [&] (int label) {
+      return label != kUnlabelled && std::find (replaceable.begin (), replaceable.end (), label) != replaceable.end ();
+    };
     const auto isNew = [&] (const Eigen::Vector3f& where, const std::vector<Eigen::Vector3f>& taken) {
       for (const Eigen::Vector3f& t : taken)
         if ((t - where).norm () < apart)
@@ -167,7 +182,8 @@ completeSets (Context& context, const std::vector<std::vector<int>>& region)
       for (const int seed : probe_seeds) {
         tree.nearestKSearch (map * points[static_cast<std::size_t> (seed)], 1, found);
         free += !found.empty () && std::sqrt (found.front ().second) <= 2.0f * context.tolerances.distance &&
-                context.labels[found.front ().first] == kUnlabelled;
+                (context.labels[found.front ().first] == kUnlabelled ||
+                 isReplaceable (context.labels[found.front ().first]));
       }
       return 2 * free >= probe_seeds.size ();
     };
@@ -179,7 +195,7 @@ completeSets (Context& context, const std::vector<std::vector<int>>& region)
     for (std::size_t m = 0; m < members.size (); m += stride)
       composed.push_back (members[m]);
     std::vector<Candidate> candidates;
-    std::vector<Eigen::Vector3f> proposed = anchors;
+    std::vector<Eigen::Vector3f> proposed = kept_anchors;
     for (const int a : composed)
       for (const int b : composed) {
         if (a == b)
@@ -248,7 +264,7 @@ completeSets (Context& context, const std::vector<std::vector<int>>& region)
       share[static_cast<std::size_t> (k)] = fit.share;
       residual[static_cast<std::size_t> (k)] = fit.residual;
     }
-    std::vector<Eigen::Vector3f> accepted_anchors = anchors;
+    std::vector<Eigen::Vector3f> accepted_anchors = kept_anchors;
     for (std::size_t k = 0; k < full; ++k) {
       if (share[k] < min_share || residual[k] > max_residual)
         continue;
@@ -256,6 +272,27 @@ completeSets (Context& context, const std::vector<std::vector<int>>& region)
       const Eigen::Vector3f anchor = from_urshape * centre;
       if (!isNew (anchor, accepted_anchors))
         continue;
+      // The replaceable member at that place, if any: the one holding at least half the
+      // points the reference's seeds land on.
+      int replaced = -1;
+      {
+        std::vector<std::size_t> hits (members.size (), 0);
+        std::size_t landed = 0;
+        for (const int seed : ref.seeds) {
+          tree.nearestKSearch (aligned[k] * points[static_cast<std::size_t> (seed)], 1, found);
+          if (found.empty () || std::sqrt (found.front ().second) > context.tolerances.distance)
+            continue;
+          ++landed;
+          for (std::size_t i = 0; i < members.size (); ++i)
+            hits[i] += replaceable[i] >= 0 && context.labels[found.front ().first] == replaceable[i];
+        }
+        const auto most = std::max_element (hits.begin (), hits.end ());
+        if (most != hits.end () && *most > 0 && 2 * *most >= landed) {
+          const std::size_t i = static_cast<std::size_t> (most - hits.begin ());
+          replaced = replaceable[i];
+          replaceable[i] = -1;
+        }
+      }
       // Its seeds: the free points nearest to the images of the reference's seeds.
       GrowInstance instance;
       instance.set = static_cast<int> (s);
@@ -266,8 +303,9 @@ completeSets (Context& context, const std::vector<std::vector<int>>& region)
       instance.given = from_urshape.matrix ().cast<double> ();
       for (const int seed : ref.seeds) {
         tree.nearestKSearch (aligned[k] * points[static_cast<std::size_t> (seed)], 1, found);
+        const int label = found.empty () ? kUnlabelled : context.labels[found.front ().first];
         if (!found.empty () && std::sqrt (found.front ().second) <= context.tolerances.distance &&
-            context.labels[found.front ().first] == kUnlabelled)
+            (label == kUnlabelled || (replaced >= 0 && label == replaced)))
           instance.seeds.push_back (static_cast<int> (found.front ().first));
       }
       std::sort (instance.seeds.begin (), instance.seeds.end ());
@@ -275,6 +313,17 @@ completeSets (Context& context, const std::vector<std::vector<int>>& region)
       if (instance.seeds.empty ())
         continue;
       accepted_anchors.push_back (anchor);
+      if (replaced >= 0) {
+        // The member keeps its place in the set (and its id) with the new transform.
+        GrowInstance& member = context.instances[static_cast<std::size_t> (replaced)];
+        member.from_urshape = instance.from_urshape;
+        updateInverse (member);
+        member.given = instance.given;
+        member.refined = true;
+        member.seeds = std::move (instance.seeds);
+        ++context.statistics.replaced_transforms;
+        continue;
+      }
       context.sets[s].members.push_back (static_cast<int> (context.instances.size ()));
       context.instances.push_back (std::move (instance));
       ++added;

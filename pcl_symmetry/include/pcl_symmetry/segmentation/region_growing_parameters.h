@@ -179,6 +179,9 @@ struct PCL_SYMMETRY_EXPORT GrowingStatistics
   std::size_t split_sets = 0;
   /** Instances the set completion added. */
   std::size_t completed_instances = 0;
+  /** Instances whose transform the set completion replaced: a composition of the set's
+    * transforms explained their place as well as the members do, theirs clearly worse. */
+  std::size_t replaced_transforms = 0;
   /** Sets removed as a larger set's symmetry seen again (remove_nested_sets). */
   std::size_t nested_sets = 0;
 };
