@@ -45,6 +45,9 @@ constexpr double kResidualOfMembers = 2.0;
 /** A candidate shifted by half the seed scale along the surface must fit at least this many
   * times worse than in place. */
 constexpr double kDistinct = 2.0;
+/** A member's transform is replaced only by a candidate that explains at least this much more
+  * of the reference region (inlier share), with no larger residual. */
+constexpr double kReplaceShareGain = 0.2;
 /** Holes (occlusion shadows) aside, but a candidate must find data under this share of the
   * reference region. */
 constexpr double kMinCovered = 0.5;
@@ -288,7 +291,11 @@ completeSets (Context& context, const std::vector<std::vector<int>>& region)
         }
         const auto most = std::max_element (hits.begin (), hits.end ());
         if (most != hits.end () && *most > 0 && 2 * *most >= landed) {
+          // The member's place: taken over only by a clearly better explanation (an occluded
+          // member explains little, and so does any transform there).
           const std::size_t i = static_cast<std::size_t> (most - hits.begin ());
+          if (share[k] < shares[i] + kReplaceShareGain || residual[k] > residuals[i])
+            continue;
           replaced = replaceable[i];
           replaceable[i] = -1;
         }
