@@ -10,6 +10,9 @@
   * (inlier share, then capped residual after coarse-to-fine ICP; holes aside); a candidate
   * joins the set when it explains the data as well as the set's own members do
   * (kShareOfMembers, kResidualOfMembers of their medians).
+  * A member that itself explains the reference region worse than that (a wrong rotation that
+  * neither the seed alignment nor ICP undid) does not block candidates: one that lands on its
+  * points and explains clearly more there (kReplaceShareGain) replaces its transform.
   * The second growing pass then grows it with the others. */
 
 #include "growing_stages.h"

@@ -126,7 +126,10 @@ struct PCL_SYMMETRY_EXPORT RegionGrowingParameters
     * after the first pass, wherever a composition T_a T_b^-1 T_c of a set's transforms maps
     * the reference's region onto data no instance holds, and explains it as well as the
     * set's own instances do, a new instance joins the set and grows in the second pass (the
-    * window the keypoints missed in a row of windows). */
+    * window the keypoints missed in a row of windows). A member whose own transform explains
+    * the reference region clearly worse (a wrong rotation) gives its place up to such a
+    * composition that explains clearly more of it: the member keeps its id with the new
+    * transform. */
   bool complete_sets = true;
 
   /** ICP runs when an instance has at least this many points. */
