@@ -803,6 +803,75 @@ TEST (SymmetricRegionGrowing, SetCompletionFindsTheInstanceTheMatchingMissed)
   EXPECT_EQ (without.statistics.completed_instances, 0u);
 }
 
+TEST (SymmetricRegionGrowing, SetCompletionFindsAnInstanceAtAFreeFeature)
+{
+  // Three box-like bumps in a row, matched; a fourth lies apart and turned by 40 degrees,
+  // where no composition of the row's transforms lands. One keypoint of it went unmatched
+  // (it had no partner to match with): the reference carried onto that free feature, turned
+  // about its normal, finds it. (The bump's oblong footprint fixes the turn for ICP; it is
+  // mirror symmetric in x and in y, so the transform is right up to those symmetries.)
+  const Eigen::Matrix4d turned = [] {
+    Eigen::Matrix4d t = translated (1.1, 1.6, 0.02);
+    t.topLeftCorner<3, 3> () = Eigen::AngleAxisd (40.0 * M_PI / 180.0, Eigen::Vector3d::UnitZ ()).toRotationMatrix ();
+    return t;
+  }();
+  const std::vector<Eigen::Matrix4d> placements = {translated (0, 0, 0), translated (1.2, 0.03, 0.0),
+                                                   translated (2.4, 0.06, 0.0), turned};
+  const Scene scene = piecesScene (symmetricBump (), placements, kPieceSpacing, 17);
+  const Piece piece = symmetricBump ();
+  // Three features per instance: a set of four or more would keep two free features of a
+  // missed instance, and the matching's instance search would find it by the edge between them.
+  const std::vector<Eigen::Vector3d> features = {piece.point (-0.15, 0.08), piece.point (0.15, 0.08),
+                                                 piece.point (0.1, -0.1)};
+  SymmetrySet seeds = seedsWithTransforms (scene, placements, features);
+  // Keypoint indices instead of cloud indices, plus the fourth copy's bump top, unmatched.
+  std::vector<int> feature_points;
+  auto& instances = seeds.instance_sets.front ().instances;
+  const int free_feature = instances[3].feature_indices.front ();
+  instances.pop_back ();
+  for (auto& instance : instances)
+    for (int& f : instance.feature_indices) {
+      feature_points.push_back (f);
+      f = static_cast<int> (feature_points.size ()) - 1;
+    }
+  feature_points.push_back (free_feature);
+  const std::vector<float> feature_scales (feature_points.size (), 0.12f);
+
+  SymmetricRegionGrowing<pcl::PointXYZ, pcl::Normal> growing;
+  growing.setInputCloud (scene.cloud);
+  growing.setInputNormals (scene.normals);
+  growing.setSymmetry (seeds, feature_points, feature_scales);
+  pcl_symmetry::RegionGrowingParameters parameters;
+  parameters.method = GrowingMethod::point_wise;
+  growing.setParameters (parameters);
+  std::vector<pcl::PointIndices> regions;
+  growing.extract (regions);
+  const SymmetrySet& result = growing.getResult ();
+  EXPECT_EQ (growing.getStatistics ().completed_instances, 1u);
+  ASSERT_EQ (result.instance_sets.size (), 1u);
+  ASSERT_EQ (result.instance_sets.front ().instances.size (), 4u);
+  const auto& reference = scene.truth.instance_sets.front ().instances.front ().point_indices;
+  double error = std::numeric_limits<double>::max ();
+  for (const double sx : {1.0, -1.0})
+    for (const double sy : {1.0, -1.0}) {
+      Eigen::Matrix4d symmetry = Eigen::Matrix4d::Identity ();
+      symmetry (0, 0) = sx;
+      symmetry (1, 1) = sy;
+      error = std::min (error, transformError (scene, reference, result.instance_sets.front ().instances[3].transform,
+                                               placements[3] * symmetry));
+    }
+  std::cout << "  the turned copy: largest displacement from the truth " << error << " m" << std::endl;
+  EXPECT_LT (error, 0.2 * kPieceSpacing);
+  EXPECT_GE (coveredShare (scene, result, 3), 0.9);
+
+  // Without the free feature, nothing reaches it.
+  feature_points.pop_back ();
+  growing.setSymmetry (seeds, feature_points, std::vector<float> (feature_points.size (), 0.12f));
+  growing.extract (regions);
+  EXPECT_EQ (growing.getStatistics ().completed_instances, 0u);
+  EXPECT_EQ (growing.getResult ().instance_sets.front ().instances.size (), 3u);
+}
+
 TEST (SymmetricRegionGrowing, SetCompletionReplacesAWrongTransform)
 {
   // Four L-shaped bumps in a row; the matching gave the fourth a transform turned by 90

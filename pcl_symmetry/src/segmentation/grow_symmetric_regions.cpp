@@ -243,6 +243,15 @@ growSymmetricRegions (const GrowingInput& input, const SymmetrySet& seeds,
     cloud_to_internal[static_cast<std::size_t> (c)] = static_cast<int> (i);
   }
 
+  for (std::size_t f = 0; f < feature_points.size (); ++f) {
+    const int c = feature_points[f];
+    context.feature_points.push_back (c >= 0 && static_cast<std::size_t> (c) < cloud_to_internal.size ()
+                                          ? cloud_to_internal[static_cast<std::size_t> (c)]
+                                          : -1);
+    const float scale = f < input.feature_scales.size () ? input.feature_scales[f] : 0.0f;
+    context.feature_scales.push_back (std::isfinite (scale) && scale > 0.0f ? scale : 0.0f);
+  }
+
   // Instances and their seeds; sets with fewer than two instances cannot be compared.
   std::vector<std::pair<std::size_t, std::size_t>> origin;  // (set, instance) in seeds
   std::vector<std::size_t> set_origin;                      // context set -> set in seeds

@@ -83,6 +83,11 @@ struct Context
   std::vector<GrowInstance> instances;
   std::vector<GrowSet> sets;
 
+  /** Every feature the seeds were chosen from (matched or not): its point (index into points,
+    * -1 when it has none) and scale (metres, 0 when not given). */
+  std::vector<int> feature_points;
+  std::vector<float> feature_scales;
+
   /** Per point: index into instances, or kUnlabelled. */
   std::vector<int> labels;
 

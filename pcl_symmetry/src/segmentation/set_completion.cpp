@@ -13,6 +13,10 @@
   * A member that itself explains the reference region worse than that (a wrong rotation that
   * neither the seed alignment nor ICP undid) does not block candidates: one that lands on its
   * points and explains clearly more there (kReplaceShareGain) replaces its transform.
+  * Sets of few seeds (a glyph's two keypoints) also try the reference carried onto every free
+  * feature, a keypoint no instance took: each reference seed onto it, normal onto normal,
+  * turned about it in kTurns steps (and mirrored). A glyph with one keypoint has no edge to
+  * match, and irregularly placed glyphs are no composition of the others.
   * The second growing pass then grows it with the others. */
 
 #include "growing_stages.h"
@@ -48,6 +52,17 @@ constexpr double kResidualOfMembers = 2.0;
 /** A candidate shifted by half the seed scale along the surface must fit at least this many
   * times worse than in place. */
 constexpr double kDistinct = 2.0;
+/** Turns about the normal tried when the reference is carried onto a free feature. */
+constexpr int kTurns = 16;
+/** Only a set whose reference has fewer seeds is carried onto free features: an instance of
+  * more features keeps two of them free when it was missed, and the matching's instance search
+  * finds it by an edge between them. */
+constexpr std::size_t kFewSeeds = 4;
+/** Reference seeds carried onto each free feature, and candidates of free features per set. */
+constexpr std::size_t kFeatureSeeds = 4;
+constexpr std::size_t kMaxFeatureCandidates = 8192;
+/** A free feature and a reference seed pair up when their scales differ by at most this factor. */
+constexpr float kFeatureScaleRatio = 1.5f;
 /** A member's transform is replaced only by a candidate that explains at least this much more
   * of the reference region (inlier share), with no larger residual. */
 constexpr double kReplaceShareGain = 0.2;
@@ -72,7 +87,35 @@ struct Candidate
   Eigen::Affine3f from_urshape = Eigen::Affine3f::Identity ();
   Eigen::Vector3f anchor = Eigen::Vector3f::Zero ();
   double quick_share = 0.0;
+  /** The free feature the candidate was carried onto, -1 for a composition. */
+  int feature = -1;
 };
+
+/** The rigid motions that carry point \a from (normal \a from_normal) onto \a to (normal
+  * \a to_normal): turned about the normal in kTurns steps, and mirrored across a plane holding
+  * the normal when \a mirrored. */
+std::vector<Eigen::Affine3f>
+motionsOnto (const Eigen::Vector3f& from, const Eigen::Vector3f& from_normal, const Eigen::Vector3f& to,
+             const Eigen::Vector3f& to_normal, bool mirrored)
+{
+  std::vector<Eigen::Affine3f> motions;
+  const Eigen::Matrix3f onto = Eigen::Quaternionf::FromTwoVectors (from_normal, to_normal).toRotationMatrix ();
+  Eigen::Vector3f tangent = from_normal.unitOrthogonal ();
+  const Eigen::Matrix3f mirror = Eigen::Matrix3f::Identity () - 2.0f * tangent * tangent.transpose ();
+  for (const bool mirror_it : {false, true}) {
+    if (mirror_it && !mirrored)
+      break;
+    const Eigen::Matrix3f base = mirror_it ? Eigen::Matrix3f (onto * mirror) : onto;
+    for (int turn = 0; turn < kTurns; ++turn) {
+      const float angle = 6.28318530718f * static_cast<float> (turn) / static_cast<float> (kTurns);
+      Eigen::Affine3f motion = Eigen::Affine3f::Identity ();
+      motion.linear () = Eigen::AngleAxisf (angle, to_normal).toRotationMatrix () * base;
+      motion.translation () = to - motion.linear () * from;
+      motions.push_back (motion);
+    }
+  }
+  return motions;
+}
 
 } // namespace
 
@@ -85,6 +128,20 @@ completeSets (Context& context, const std::vector<std::vector<int>>& region)
   const PointKdTree& tree = context.tree ();
   std::vector<PointKdTree::Match> found;
   std::size_t added = 0;
+  // Seeds of every instance (no free feature), and each feature point's scale.
+  std::vector<int> all_seeds;
+  for (const GrowInstance& instance : context.instances)
+    all_seeds.insert (all_seeds.end (), instance.seeds.begin (), instance.seeds.end ());
+  std::sort (all_seeds.begin (), all_seeds.end ());
+  std::vector<std::pair<int, float>> scale_of;  // (point, scale), ascending
+  for (std::size_t f = 0; f < context.feature_points.size (); ++f)
+    if (context.feature_points[f] >= 0)
+      scale_of.emplace_back (context.feature_points[f], context.feature_scales[f]);
+  std::sort (scale_of.begin (), scale_of.end ());
+  const auto scaleAt = [&scale_of] (int point) {
+    const auto found_scale = std::lower_bound (scale_of.begin (), scale_of.end (), std::make_pair (point, -1.0f));
+    return found_scale != scale_of.end () && found_scale->first == point ? found_scale->second : 0.0f;
+  };
 
   const std::size_t num_sets = context.sets.size ();
   for (std::size_t s = 0; s < num_sets; ++s) {
@@ -220,6 +277,38 @@ completeSets (Context& context, const std::vector<std::vector<int>>& region)
           candidates.push_back (candidate);
         }
       }
+    // The reference carried onto each free feature (on data no instance holds, no seed),
+    // turned about the normals (and mirrored): the instances whose features found no partner
+    // to match with (a glyph with one keypoint).
+    const std::size_t compositions = candidates.size ();
+    const std::vector<int> carried_seeds = subsample (ref.seeds, kFeatureSeeds);
+    const bool few_seeds = ref.seeds.size () < kFewSeeds;
+    for (std::size_t f = 0; few_seeds && f < context.feature_points.size () &&
+                            candidates.size () - compositions < kMaxFeatureCandidates; ++f) {
+      const int q = context.feature_points[f];
+      if (q < 0 || context.labels[static_cast<std::size_t> (q)] != kUnlabelled ||
+          std::binary_search (all_seeds.begin (), all_seeds.end (), q))
+        continue;
+      const float q_scale = context.feature_scales[f];
+      for (const int r : carried_seeds) {
+        const float r_scale = scaleAt (r);
+        if (q_scale > 0.0f && r_scale > 0.0f &&
+            (q_scale > kFeatureScaleRatio * r_scale || r_scale > kFeatureScaleRatio * q_scale))
+          continue;
+        for (const Eigen::Affine3f& motion :
+             motionsOnto (points[static_cast<std::size_t> (r)], context.normals[static_cast<std::size_t> (r)],
+                          points[static_cast<std::size_t> (q)], context.normals[static_cast<std::size_t> (q)],
+                          context.allow_reflections)) {
+          Candidate candidate;
+          candidate.from_urshape = motion * ref.from_urshape;
+          candidate.anchor = candidate.from_urshape * centre;
+          candidate.feature = static_cast<int> (f);
+          if (!isNew (candidate.anchor, kept_anchors) || !onFreeData (motion))
+            continue;
+          candidates.push_back (candidate);
+        }
+      }
+    }
     if (candidates.empty ())
       continue;
 
@@ -271,8 +360,13 @@ completeSets (Context& context, const std::vector<std::vector<int>>& region)
       residual[static_cast<std::size_t> (k)] = fit.residual;
     }
     std::vector<Eigen::Vector3f> accepted_anchors = kept_anchors;
+    std::vector<int> accepted_features;
     for (std::size_t k = 0; k < full; ++k) {
       if (share[k] < min_share || residual[k] > max_residual)
+        continue;
+      const int feature = candidates[order[k]].feature;
+      if (feature >= 0 &&
+          std::find (accepted_features.begin (), accepted_features.end (), feature) != accepted_features.end ())
         continue;
       const Eigen::Affine3f from_urshape = aligned[k] * ref.from_urshape;
       const Eigen::Vector3f anchor = from_urshape * centre;
@@ -323,6 +417,8 @@ completeSets (Context& context, const std::vector<std::vector<int>>& region)
       if (instance.seeds.empty ())
         continue;
       accepted_anchors.push_back (anchor);
+      if (feature >= 0)
+        accepted_features.push_back (feature);
       if (replaced >= 0) {
         // The member keeps its place in the set (and its id) with the new transform.
         GrowInstance& member = context.instances[static_cast<std::size_t> (replaced)];

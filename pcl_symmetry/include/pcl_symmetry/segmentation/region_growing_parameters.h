@@ -129,7 +129,10 @@ struct PCL_SYMMETRY_EXPORT RegionGrowingParameters
     * window the keypoints missed in a row of windows). A member whose own transform explains
     * the reference region clearly worse (a wrong rotation) gives its place up to such a
     * composition that explains clearly more of it: the member keeps its id with the new
-    * transform. */
+    * transform. A set whose reference has fewer than 4 seeds is also carried onto every free
+    * feature (a keypoint no instance took, on free data, of a similar scale), turned about
+    * its normal in 16 steps and mirrored: the glyph whose single keypoint had no partner to
+    * be matched with. */
   bool complete_sets = true;
 
   /** ICP runs when an instance has at least this many points. */
