@@ -317,35 +317,6 @@ realTable (const Cloud::Ptr& cloud, const pcl_symmetry::SymmetrySet& symmetry,
   }
 }
 
-/** A real scan: compressed by the detector's symmetry set, and when \a labelled, by its
-  * labelled windows and doors with ICP transforms (labelledSymmetry ()). */
-void
-realScene (const std::string& name, const std::string& path, const std::vector<double>& factors,
-           bool labelled)
-{
-  std::printf ("\n## %s (%s)\n\n", name.c_str (), path.c_str ());
-  if (!std::filesystem::exists (path)) {
-    std::printf ("missing, skipped\n");
-    return;
-  }
-  const pcl_symmetry::Scan scan = pcl_symmetry::readScan (path);
-  Cloud::Ptr cloud (new Cloud);
-  pcl::copyPointCloud (*scan.cloud, *cloud);
-  auto start = Clock::now ();
-  const pcl_symmetry::DetectionResult detection = pcl_symmetry::SymmetryDetector ().detect (scan);
-  std::printf ("%zu points. Detector's symmetry set (%.0f ms): %zu sets, %zu instances, %zu "
-               "points covered\n\n", cloud->size (), msSince (start),
-               detection.symmetry.instance_sets.size (), detection.symmetry.numInstances (),
-               detection.points_covered);
-  if (detection.symmetry.numInstances () > 0)
-    realTable (cloud, detection.symmetry, factors);
-  if (!labelled)
-    return;
-  const pcl_symmetry::SymmetrySet windows = pcl_symmetry::bench::labelledWindowsAndDoors (scan);
-  if (windows.numInstances () > 0)
-    realTable (cloud, windows, factors);
-}
-
 } // namespace
 
 int
@@ -376,17 +347,20 @@ main (int argc, char** argv)
   omp_set_num_threads (std::max (1, threads));
   std::printf ("bench_compression --scenes %s --factors %s --threads %d\n", scenes.c_str (),
                factor_list.c_str (), threads);
+  const auto table = [&factors] (const Cloud::Ptr& cloud, const pcl_symmetry::SymmetrySet& symmetry) {
+    realTable (cloud, symmetry, factors);
+  };
   for (const std::string& scene : pcl_symmetry::bench::splitCommas (scenes)) {
     if (scene == "facade_250k")
       generatedScene (250000, factors);
     else if (scene == "facade_1m")
       generatedScene (1000000, factors);
     else if (scene == "nuist_building_1")
-      realScene (scene, data + "/facades/building_1_facade_1_labelled.xyz", factors, true);
+      pcl_symmetry::bench::measureRealScene (scene, data + "/facades/building_1_facade_1_labelled.xyz", true, table);
     else if (scene == "nuist_building_2")
-      realScene (scene, data + "/facades/building_2_facade_1_labelled.xyz", factors, true);
+      pcl_symmetry::bench::measureRealScene (scene, data + "/facades/building_2_facade_1_labelled.xyz", true, table);
     else if (scene == "cgal_building")
-      realScene (scene, data + "/facades/cgal_building.ply", factors, false);
+      pcl_symmetry::bench::measureRealScene (scene, data + "/facades/cgal_building.ply", false, table);
     else
       std::fprintf (stderr, "bench_compression: unknown scene %s, skipped\n", scene.c_str ());
     std::fflush (stdout);

@@ -513,35 +513,6 @@ realMeasures (const Cloud::Ptr& cloud, const pcl_symmetry::SymmetrySet& symmetry
 }
 
 
-/** A real scan: reconstructed by the detector's symmetry set, and when \a labelled, by its
-  * labelled windows and doors with ICP transforms (labelledSymmetry ()). */
-void
-realScene (const std::string& name, const std::string& path, bool labelled)
-{
-  std::printf ("\n## %s (%s)\n\n", name.c_str (), path.c_str ());
-  if (!std::filesystem::exists (path)) {
-    std::printf ("missing, skipped\n");
-    return;
-  }
-  const pcl_symmetry::Scan scan = pcl_symmetry::readScan (path);
-  Cloud::Ptr cloud (new Cloud);
-  pcl::copyPointCloud (*scan.cloud, *cloud);
-  auto start = Clock::now ();
-  const pcl_symmetry::DetectionResult detection = pcl_symmetry::SymmetryDetector ().detect (scan);
-  const double detect_ms = msSince (start);
-  const pcl_symmetry::SymmetrySet& symmetry = detection.symmetry;
-  std::printf ("%zu points. Detector's symmetry set (%.0f ms): %zu sets, %zu instances, %zu "
-               "points covered\n\n", scan.cloud->size (), detect_ms, symmetry.instance_sets.size (),
-               symmetry.numInstances (), detection.points_covered);
-  if (symmetry.numInstances () > 0)
-    realMeasures (cloud, symmetry);
-  if (!labelled)
-    return;
-  const pcl_symmetry::SymmetrySet windows = pcl_symmetry::bench::labelledWindowsAndDoors (scan);
-  if (windows.numInstances () > 0)
-    realMeasures (cloud, windows);
-}
-
 } // namespace
 
 int
@@ -566,11 +537,11 @@ main (int argc, char** argv)
     else if (scene == "facade_1m")
       generatedScene (1000000, false);
     else if (scene == "nuist_building_1")
-      realScene (scene, data + "/facades/building_1_facade_1_labelled.xyz", true);
+      pcl_symmetry::bench::measureRealScene (scene, data + "/facades/building_1_facade_1_labelled.xyz", true, realMeasures);
     else if (scene == "nuist_building_2")
-      realScene (scene, data + "/facades/building_2_facade_1_labelled.xyz", true);
+      pcl_symmetry::bench::measureRealScene (scene, data + "/facades/building_2_facade_1_labelled.xyz", true, realMeasures);
     else if (scene == "cgal_building")
-      realScene (scene, data + "/facades/cgal_building.ply", false);
+      pcl_symmetry::bench::measureRealScene (scene, data + "/facades/cgal_building.ply", false, realMeasures);
     else
       std::fprintf (stderr, "bench_reconstruction: unknown scene %s, skipped\n", scene.c_str ());
     std::fflush (stdout);

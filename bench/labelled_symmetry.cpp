@@ -1,15 +1,20 @@
 #include "labelled_symmetry.h"
 
+#include <pcl_symmetry/detection/symmetry_detector.h>
 #include <pcl_symmetry/evaluation/labelled_truth.h>
 #include <pcl_symmetry/features/point_kdtree.h>
 #include <pcl_symmetry/features/point_spacing.h>
+#include <pcl_symmetry/io/scan_io.h>
 
 #include <Eigen/SVD>
+#include <pcl/common/io.h>
 #include <pcl/registration/icp.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <vector>
 
 namespace pcl_symmetry {
@@ -122,6 +127,34 @@ labelledWindowsAndDoors (const Scan& scan)
     std::printf (" %s %zu instances", set.name.c_str (), set.instances.size ());
   std::printf ("\n\n");
   return windows;
+}
+
+void
+measureRealScene (const std::string& name, const std::string& path, bool labelled,
+                  const RealSymmetryMeasure& measure)
+{
+  std::printf ("\n## %s (%s)\n\n", name.c_str (), path.c_str ());
+  if (!std::filesystem::exists (path)) {
+    std::printf ("missing, skipped\n");
+    return;
+  }
+  const Scan scan = readScan (path);
+  pcl::PointCloud<pcl::PointXYZ>::Ptr cloud (new pcl::PointCloud<pcl::PointXYZ>);
+  pcl::copyPointCloud (*scan.cloud, *cloud);
+  const auto start = std::chrono::steady_clock::now ();
+  const DetectionResult detection = SymmetryDetector ().detect (scan);
+  const double detect_ms =
+      std::chrono::duration<double, std::milli> (std::chrono::steady_clock::now () - start).count ();
+  std::printf ("%zu points. Detector's symmetry set (%.0f ms): %zu sets, %zu instances, %zu "
+               "points covered\n\n", cloud->size (), detect_ms, detection.symmetry.instance_sets.size (),
+               detection.symmetry.numInstances (), detection.points_covered);
+  if (detection.symmetry.numInstances () > 0)
+    measure (cloud, detection.symmetry);
+  if (!labelled)
+    return;
+  const SymmetrySet windows = labelledWindowsAndDoors (scan);
+  if (windows.numInstances () > 0)
+    measure (cloud, windows);
 }
 
 } // namespace bench

@@ -7,6 +7,10 @@
 #include <pcl_symmetry/common/symmetry_set.h>
 #include <pcl_symmetry/io/scan.h>
 
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <functional>
 #include <map>
 #include <string>
 
@@ -34,6 +38,19 @@ labelledSymmetry (const Scan& scan, const std::string& class_field,
   * window, 2 door; column_5 the instance), after printing a line naming its sets to stdout. */
 SymmetrySet
 labelledWindowsAndDoors (const Scan& scan);
+
+/** What a bench measures on one symmetry set of a real scan: the scan's points (x y z) and
+  * the set. */
+using RealSymmetryMeasure =
+    std::function<void (const pcl::PointCloud<pcl::PointXYZ>::Ptr&, const SymmetrySet&)>;
+
+/** \brief The real-scan part of the filter benches: prints a "## name (path)" heading, reads
+  * \a path (prints "missing, skipped" when it is absent), runs SymmetryDetector with default
+  * parameters and prints what it found; then calls \a measure with the detector's set and,
+  * when \a labelled, with labelledWindowsAndDoors (); a set without instances is skipped. */
+void
+measureRealScene (const std::string& name, const std::string& path, bool labelled,
+                  const RealSymmetryMeasure& measure);
 
 } // namespace bench
 } // namespace pcl_symmetry
