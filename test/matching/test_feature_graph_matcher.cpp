@@ -470,9 +470,10 @@ TEST_F (FeatureGraphMatcherTest, ExcludedNodesAreLeftAlone)
   ASSERT_EQ (run.result.sets.size (), 1u);
   EXPECT_EQ (copiesOf (scene, *graph, run.result.sets.front ()), (std::set<int>{0, 1, 2}));
   for (const MatchedInstance& instance : run.result.sets.front ().instances)
-    for (const int node : instance.features)
+    for (const int node : instance.features) {
       if (node >= 0)
         EXPECT_NE (scene.copy_of[static_cast<std::size_t> (node)], 3) << "node " << node;
+    }
 }
 
 TEST_F (FeatureGraphMatcherTest, EverySeedEdgeAsTheThesisFindsTheSameCopies)

@@ -167,7 +167,7 @@ TEST (SymmetricRegionGrowing, FacadeFromTrueTransformsPointWise)
   EXPECT_GE (e.instance_recall, 0.9);
   EXPECT_GE (e.precision, 0.9);
   EXPECT_GE (e.set_purity, 0.9);
-  EXPECT_LE (e.median_transform_error, 0.02);  // ICP refinement keeps the true transforms
+  EXPECT_LE (e.median_transform_error, 0.005);  // ICP refinement keeps the true transforms
   EXPECT_EQ (g.result.validate (scene.cloud->size ()), "");
 }
 
@@ -181,8 +181,36 @@ TEST (SymmetricRegionGrowing, FacadeFromTrueTransformsGrid)
   EXPECT_GE (e.instance_recall, 0.9);
   EXPECT_GE (e.precision, 0.9);
   EXPECT_GE (e.set_purity, 0.9);
-  EXPECT_LE (e.median_transform_error, 0.02);  // ICP refinement keeps the true transforms
+  EXPECT_LE (e.median_transform_error, 0.005);  // ICP refinement keeps the true transforms
   EXPECT_EQ (g.result.validate (scene.cloud->size ()), "");
+}
+
+TEST (SymmetricRegionGrowing, RefinementCorrectsTransformsSlidAlongTheWall)
+{
+  // Every window instance but the reference slid 20 mm along the wall (alternately left and
+  // right): the discrete matches' typical error on a facade. The refinement (ICP pairs and the
+  // pose graph) must bring them back; without it the error stays.
+  const Scene scene = generated ("facade", 100000);
+  SymmetrySet seeds = seedsFromTruth (scene);
+  int sign = 1;
+  for (auto& set : seeds.instance_sets)
+    for (std::size_t k = 1; k < set.instances.size (); ++k, sign = -sign) {
+      Eigen::Matrix4d slide = Eigen::Matrix4d::Identity ();
+      slide (0, 3) = 0.02 * sign;
+      set.instances[k].transform = slide * set.instances[k].transform;
+    }
+  for (const bool refine : {false, true}) {
+    pcl_symmetry::RegionGrowingParameters parameters;
+    parameters.refine_transforms = refine;
+    const Grown g = growWithParameters (scene, seeds, parameters);
+    const auto e = score (scene, g.result);
+    print (refine ? "slid, refined" : "slid, not refined", e, g);
+    EXPECT_GE (e.instance_recall, 0.9);
+    if (refine)
+      EXPECT_LE (e.median_transform_error, 0.005);
+    else
+      EXPECT_GE (e.median_transform_error, 0.015);
+  }
 }
 
 TEST (SymmetricRegionGrowing, ReliefFromTrueTransforms)

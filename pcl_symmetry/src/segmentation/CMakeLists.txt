@@ -10,6 +10,7 @@ target_sources(pcl_symmetry PRIVATE
   weak_instance_check.cpp
   nested_sets.cpp
   set_completion.cpp
+  instance_pose_graph.cpp
   transform_refinement.cpp
   point_residuals.cpp
   grow_symmetric_regions.cpp

@@ -287,14 +287,19 @@ growSymmetricRegions (const GrowingInput& input, const SymmetrySet& seeds,
     const bool ok = grow (context, progress, 0.0, 0.45);
     const bool dropped = ok && dropUnsupported (context);
     if (ok && parameters.refine_transforms)
-      growing_detail::refineTransforms (context);
+      growing_detail::refineTransforms (context, growing_detail::RefinementReach::regions);
     if (ok && parameters.remove_nested_sets)
       context.statistics.nested_sets = growing_detail::removeNestedSets (context, growing_detail::regionsOf (context));
     if (ok && parameters.complete_sets)
       context.statistics.completed_instances = growing_detail::completeSets (context, growing_detail::regionsOf (context));
+    bool grown = ok;
     if (ok && (dropped || parameters.refine_transforms || context.statistics.completed_instances > 0 ||
                context.statistics.replaced_transforms > 0 || context.statistics.nested_sets > 0))
-      grow (context, progress, 0.5, 0.9);  // a cancelled growing keeps what it has
+      grown = grow (context, progress, 0.5, 0.9);  // a cancelled growing keeps what it has
+    // The final regions hold what the first pass could not (completed instances, pieces the
+    // refined transforms let grow): refine once more on them; the regions stay as grown.
+    if (grown && parameters.refine_transforms)
+      growing_detail::refineTransforms (context, growing_detail::RefinementReach::surroundings);
   }
   const std::vector<float> residuals = growing_detail::pointResiduals (context);
 

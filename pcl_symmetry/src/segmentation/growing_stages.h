@@ -34,12 +34,30 @@ growPointWise (Context& context, const GrowingProgress& progress);
 bool
 growOnGrid (Context& context, const GrowingProgress& progress);
 
-/** Ch. 2.5, "Improving the accuracy": re-estimate each non-reference instance's transform by
-  * point-to-plane ICP of the reference region onto the instance's region. Then a mirrored
-  * instance takes the proper motion (the set's most common linear part) when that explains its
-  * region at least 90 % as well: mirror-symmetric pieces (windows) match both ways. */
+/** What the pairwise ICP of refineTransforms () aligns. */
+enum class RefinementReach
+{
+  /** The grown regions alone. After the first pass, where the regions are still small, the
+    * data around them is mostly what no instance agrees on yet (generated facades and reliefs,
+    * seed 2, with the surroundings in both passes: recall 0.58 -> 0.53 at 250k points, 0.89 ->
+    * 0.84 at 1M, relief coverage 78 -> 73 %). */
+  regions,
+  /** The regions and the data within twice the distance tolerance around them. After the
+    * second pass: where a transform is still off, the region grew without the pieces that
+    * disagreed (a window's far jamb), and those are the ones that tell the slide along the
+    * wall (1M-point facade, seed 2: median transform error 6.8 -> 2.3 mm against the regions
+    * alone). */
+  surroundings
+};
+
+/** Ch. 2.5, "Improving the accuracy": a mirrored instance takes the proper motion (the set's
+  * most common linear part) when that explains its region at least 90 % as well (mirror-
+  * symmetric pieces, windows, match both ways); then every non-reference instance's transform
+  * is re-estimated by a pose graph over pairwise point-to-plane ICP of the regions (with the
+  * data within reach around them, see RefinementReach) onto the set's reference and the
+  * nearest instances. */
 void
-refineTransforms (Context& context);
+refineTransforms (Context& context, RefinementReach reach);
 
 /** Ch. 2.4.5, after the first pass and the refinement: stop growing every set that repeats a
   * larger set's symmetry inside the larger set's pattern (its instances lie there and its

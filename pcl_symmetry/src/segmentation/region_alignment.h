@@ -21,14 +21,27 @@ subsample (const std::vector<int>& region, std::size_t max_points);
 std::vector<int>
 neighbourhood (const Context& context, const std::vector<int>& seeds, float radius);
 
+/** What alignRegion () saw at its last step: the information of its pairs (A^T A of the
+  * point-to-plane residuals, 6 x 6, for a twist about \a centre: rotation first), the centre
+  * (the centroid of the source as mapped on entry, metres) and the number of pairs. */
+struct AlignmentInformation
+{
+  Eigen::Matrix<double, 6, 6> hessian = Eigen::Matrix<double, 6, 6>::Zero ();
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero ();
+  std::size_t pairs = 0;
+};
+
 /** \brief Point-to-plane ICP of \a source (indices into context.points, mapped by \a map) onto
-  * \a target, pairing a source point with its nearest target point within \a max_distance.
-  * Damped (Levenberg), so directions the geometry does not constrain stay put.
+  * \a target, pairing a source point with its nearest target point within \a max_distance
+  * whose normal agrees within the normal tolerance. Damped (Levenberg), so directions the
+  * geometry does not constrain stay put.
   * \param[out] ok whether there were enough pairs (10) for a step
+  * \param[out] information when given, what the last step saw (for a pose graph)
   * \return the correction to apply after \a map (identity when not ok). */
 Eigen::Affine3f
 alignRegion (const Context& context, const std::vector<int>& source, const std::vector<int>& target,
-             const Eigen::Affine3f& map, float max_distance, bool& ok);
+             const Eigen::Affine3f& map, float max_distance, bool& ok,
+             AlignmentInformation* information = nullptr);
 
 /** \brief alignRegion () coarse to fine: pairing within half the feature \a scale, then
   * halving down to 2 x the distance tolerance.

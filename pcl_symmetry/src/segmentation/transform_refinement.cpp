@@ -1,22 +1,28 @@
 /** \file transform_refinement.cpp  Ch. 2.5, "Improving the accuracy": once the regions have
-  * grown, the transforms of the discrete matches are re-estimated by ICP. For every instance i
-  * other than its set's reference (member 0), the reference region is mapped by the current
-  * T_i T_ref^-1 and aligned onto the region of instance i by point-to-plane ICP; the
-  * correction is composed onto T_i. Reflections survive: the correction is a proper rigid
-  * motion applied after the (possibly mirroring) transform.
+  * grown, the transforms of the discrete matches are re-estimated by ICP.
   *
-  * The linearised point-to-plane step is damped (Levenberg), so directions the geometry does
-  * not constrain (a planar region slides in its plane) stay where the discrete match put them
-  * instead of making the system singular.
+  * First, mirrored instances of mirror-symmetric pieces get the proper motion that explains
+  * their region as well (preferProperMotions below).
   *
-  * Then mirrored instances of mirror-symmetric pieces get the proper motion that explains their
-  * region as well (preferProperMotions below). */
+  * Then a pose graph per set (instance_pose_graph.h): every instance's region (with
+  * RefinementReach::surroundings also the data around it) is aligned by point-to-plane ICP
+  * onto its set's reference and onto its nearest instances, and all pairs are solved together
+  * for one correction per instance (the reference keeps its transform). Aligning onto the
+  * reference alone leaves the slide along a wall where the discrete match put it whenever the
+  * two regions share nothing that fixes it (a far window shows the other jamb); its neighbours
+  * do. The corrections are proper rigid motions applied after the (possibly mirroring)
+  * transforms, so reflections survive. The linearised steps are damped (Levenberg): directions
+  * no pair constrains stay put instead of making the systems singular. */
 
 #include "growing_stages.h"
 #include "region_alignment.h"
 
+#include <pcl_symmetry/segmentation/instance_pose_graph.h>
+
 #include <algorithm>
 #include <cmath>
+#include <set>
+#include <utility>
 
 namespace pcl_symmetry {
 namespace growing_detail {
@@ -25,6 +31,11 @@ namespace {
 
 constexpr std::size_t kMaxSourcePoints = 4000;
 constexpr std::size_t kMaxTargetPoints = 20000;
+/** Each instance is aligned with the reference and with this many nearest instances of its set
+  * (by region centroid); the pose graph then solves all of a set's pairs together. */
+constexpr std::size_t kPoseNeighbours = 4;
+/** Rounds of pairwise ICP and pose-graph solve. */
+constexpr int kPoseRounds = 2;
 
 /** The points of the cloud within the bounding sphere of \a region, grown by twice the distance
   * tolerance, ascending. */
@@ -179,64 +190,139 @@ preferProperMotions (Context& context, const std::vector<std::vector<int>>& regi
   }
 }
 
+/** The pose graph over every set (see the file comment): each instance aligned with its set's
+  * reference and with its nearest instances, all pairs of a set solved together, kPoseRounds
+  * times. ICP sees each region, with RefinementReach::surroundings also the data within its
+  * reach (twice the distance tolerance) around it. */
+void
+solvePoseGraphs (Context& context, const std::vector<std::vector<int>>& region, std::size_t min_points,
+                 RefinementReach reach_of)
+{
+  const auto& points = *context.points;
+  const float max_sweep = 2.0f * context.tolerances.distance;
+
+  // Per instance: the centroid and radius of its region (its twist is taken about the centroid).
+  std::vector<Eigen::Vector3d> centre (context.instances.size (), Eigen::Vector3d::Zero ());
+  std::vector<double> radius (context.instances.size (), 0.0);
+  for (std::size_t k = 0; k < context.instances.size (); ++k) {
+    if (region[k].empty ())
+      continue;
+    for (const int p : region[k])
+      centre[k] += points[static_cast<std::size_t> (p)].cast<double> ();
+    centre[k] /= static_cast<double> (region[k].size ());
+    for (const int p : region[k])
+      radius[k] = std::max (radius[k], (points[static_cast<std::size_t> (p)].cast<double> () - centre[k]).norm ());
+  }
+
+  // The pairs: each instance with the reference and with its nearest instances.
+  struct Job
+  {
+    int set;
+    int from;
+    int to;
+  };
+  std::vector<Job> jobs;
+  for (std::size_t s = 0; s < context.sets.size (); ++s) {
+    const GrowSet& set = context.sets[s];
+    std::vector<int> usable;
+    for (const int member : set.members)
+      if (region[static_cast<std::size_t> (member)].size () >= min_points)
+        usable.push_back (member);
+    if (usable.size () < 2 || usable.front () != set.members.front ())
+      continue;
+    std::set<std::pair<int, int>> chosen;
+    for (const int a : usable) {
+      std::vector<std::pair<double, int>> by_distance;
+      for (const int b : usable)
+        if (b != a)
+          by_distance.emplace_back ((centre[static_cast<std::size_t> (a)] - centre[static_cast<std::size_t> (b)]).norm (), b);
+      std::sort (by_distance.begin (), by_distance.end ());
+      if (by_distance.size () > kPoseNeighbours)
+        by_distance.resize (kPoseNeighbours);
+      if (a != usable.front ())
+        by_distance.emplace_back (0.0, usable.front ());
+      for (const auto& [distance, b] : by_distance)
+        chosen.emplace (std::min (a, b), std::max (a, b));
+    }
+    for (const auto& [a, b] : chosen)
+      jobs.push_back ({static_cast<int> (s), a, b});
+  }
+  if (jobs.empty ())
+    return;
+  std::vector<std::vector<int>> reach (context.instances.size ());
+  for (const Job& job : jobs)
+    for (const int k : {job.from, job.to})
+      if (reach[static_cast<std::size_t> (k)].empty ())
+        reach[static_cast<std::size_t> (k)] =
+            reach_of == RefinementReach::regions
+                ? region[static_cast<std::size_t> (k)]
+                : neighbourhood (context, subsample (region[static_cast<std::size_t> (k)], kMaxSourcePoints), max_sweep);
+
+  for (int round = 0; round < kPoseRounds; ++round) {
+    std::vector<PairAlignment> alignments (jobs.size ());
+    std::vector<char> usable (jobs.size (), 0);
+#pragma omp parallel for schedule(dynamic, 1) num_threads (context.threads)
+    for (long j = 0; j < static_cast<long> (jobs.size ()); ++j) {
+      const Job& job = jobs[static_cast<std::size_t> (j)];
+      const Eigen::Affine3f map = context.relative (job.from, job.to);
+      bool ok = false;
+      AlignmentInformation information;
+      const Eigen::Affine3f correction =
+          alignRegion (context, subsample (reach[static_cast<std::size_t> (job.from)], kMaxSourcePoints),
+                       subsample (reach[static_cast<std::size_t> (job.to)], kMaxTargetPoints), map,
+                       max_sweep, ok, &information);
+      if (!ok)
+        continue;
+      PairAlignment& pair = alignments[static_cast<std::size_t> (j)];
+      pair.from = job.from;
+      pair.to = job.to;
+      pair.map = map.cast<double> ();
+      pair.centre = information.centre;
+      pair.correction = motionTwist (correction.cast<double> (), information.centre);
+      pair.information = information.hessian;
+      // A correction that moves the region by more than the tolerance would mean ICP slid onto
+      // other geometry: the displacement of the centre plus the rotation's sweep over the
+      // region's radius, so that it does not depend on where the origin is.
+      const double sweep = pair.correction.tail<3> ().norm () +
+                           pair.correction.head<3> ().norm () * radius[static_cast<std::size_t> (job.from)];
+      usable[static_cast<std::size_t> (j)] = sweep <= max_sweep;
+    }
+
+    for (std::size_t s = 0; s < context.sets.size (); ++s) {
+      std::vector<PairAlignment> pairs;
+      for (std::size_t j = 0; j < jobs.size (); ++j)
+        if (usable[j] && jobs[j].set == static_cast<int> (s))
+          pairs.push_back (alignments[j]);
+      if (pairs.empty ())
+        continue;
+      const int reference = context.sets[s].members.front ();
+      const std::vector<Twist> deltas = solveInstancePoseGraph (centre, reference, pairs);
+      for (const int member : context.sets[s].members) {
+        const auto m = static_cast<std::size_t> (member);
+        const Twist& delta = deltas[m];
+        if (member == reference || delta.isZero (0.0))
+          continue;
+        if (delta.tail<3> ().norm () + delta.head<3> ().norm () * radius[m] > max_sweep)
+          continue;
+        GrowInstance& instance = context.instances[m];
+        instance.from_urshape = twistMotion (delta, centre[m]).cast<float> () * instance.from_urshape;
+        instance.refined = true;
+        updateInverse (instance);
+      }
+    }
+  }
+}
+
 } // namespace
 
 void
-refineTransforms (Context& context)
+refineTransforms (Context& context, RefinementReach reach)
 {
   const std::vector<std::vector<int>> region = regionsOf (context);
   const std::size_t min_points = std::max<std::size_t> (context.parameters.refine_min_points, 10);
-  std::vector<std::pair<int, int>> jobs;  // (reference, instance)
-  for (const GrowSet& set : context.sets) {
-    if (set.members.size () < 2)
-      continue;
-    const int reference = set.members.front ();
-    if (region[static_cast<std::size_t> (reference)].size () < min_points)
-      continue;
-    for (std::size_t m = 1; m < set.members.size (); ++m)
-      if (region[static_cast<std::size_t> (set.members[m])].size () >= min_points)
-        jobs.emplace_back (reference, set.members[m]);
-  }
-  std::vector<Eigen::Affine3f> refined (jobs.size (), Eigen::Affine3f::Identity ());
-  std::vector<char> improved (jobs.size (), 0);
-#pragma omp parallel for schedule(dynamic, 1) num_threads (context.threads)
-  for (long j = 0; j < static_cast<long> (jobs.size ()); ++j) {
-    const int reference = jobs[static_cast<std::size_t> (j)].first;
-    const int instance = jobs[static_cast<std::size_t> (j)].second;
-    bool ok = false;
-    const Eigen::Affine3f map = context.relative (reference, instance);
-    const Eigen::Affine3f correction =
-        alignRegion (context, subsample (region[static_cast<std::size_t> (reference)], kMaxSourcePoints),
-                     subsample (region[static_cast<std::size_t> (instance)], kMaxTargetPoints), map,
-                     2.0f * context.tolerances.distance, ok);
-    // A correction that moves the region by more than the tolerance would mean ICP slid onto
-    // other geometry: measured as the displacement of the region's centre plus the rotation's
-    // sweep over the region's radius, so that it does not depend on where the origin is.
-    const std::vector<int>& source = region[static_cast<std::size_t> (reference)];
-    if (!ok)
-      continue;
-    Eigen::Vector3f centre = Eigen::Vector3f::Zero ();
-    for (const int p : source)
-      centre += map * (*context.points)[static_cast<std::size_t> (p)];
-    centre /= static_cast<float> (source.size ());
-    float radius = 0.0f;
-    for (const int p : source)
-      radius = std::max (radius, (map * (*context.points)[static_cast<std::size_t> (p)] - centre).norm ());
-    const Eigen::AngleAxisf angle (correction.linear ());
-    const float sweep = (correction * centre - centre).norm () + std::abs (angle.angle ()) * radius;
-    if (sweep > 2.0f * context.tolerances.distance)
-      continue;
-    refined[static_cast<std::size_t> (j)] = correction * context.instances[static_cast<std::size_t> (instance)].from_urshape;
-    improved[static_cast<std::size_t> (j)] = 1;
-  }
-  for (std::size_t j = 0; j < jobs.size (); ++j)
-    if (improved[j]) {
-      GrowInstance& instance = context.instances[static_cast<std::size_t> (jobs[j].second)];
-      instance.from_urshape = refined[j];
-      instance.refined = true;
-      updateInverse (instance);
-    }
+  // Proper motions first, so that the pose graph refines the motions that stay.
   preferProperMotions (context, region, min_points);
+  solvePoseGraphs (context, region, min_points, reach);
 }
 
 } // namespace growing_detail

@@ -110,10 +110,15 @@ struct PCL_SYMMETRY_EXPORT RegionGrowingParameters
   int verify_below_seeds = 4;
 
   /** Re-estimate every instance's transform with ICP once its region has grown (ch. 2.5,
-    * "Improving the accuracy"), then grow again with the refined transforms. A mirrored
-    * instance then also takes the proper motion with its set's most common linear part when
-    * that explains its region at least 90 % as well (a mirror-symmetric window matches both
-    * ways; the keypoints cannot tell which is meant). */
+    * "Improving the accuracy"), grow again with the refined transforms, and refine once more
+    * on the final regions. A mirrored instance first takes the proper motion with its set's
+    * most common linear part when that explains its region at least 90 % as well (a
+    * mirror-symmetric window matches both ways; the keypoints cannot tell which is meant).
+    * The ICP aligns each region (on the final regions, with the data within twice the
+    * distance tolerance around it) onto the set's reference and its 4 nearest instances, and
+    * a pose graph (solveInstancePoseGraph ()) solves all pairs of a set together: a window
+    * far from the reference, seen from another angle, shares nothing with it that fixes the
+    * slide along the wall, but its neighbours do. */
   bool refine_transforms = true;
 
   /** After the first pass, remove every set that repeats a larger set's symmetry where the
