@@ -936,6 +936,71 @@ TEST (SymmetricRegionGrowing, SetCompletionReplacesAWrongTransform)
   EXPECT_GE (coveredShare (scene, grown.result, 3), 0.9);
 }
 
+TEST (SymmetricRegionGrowing, SetCompletionDropsAnInstanceTheDataContradict)
+{
+  // The window set of the facade from its true transforms, plus one more "instance": the
+  // reference window turned by 90 degrees about the wall normal and put on the wall halfway
+  // between two windows of a row (a wrong match of the kind seen on the 1M-point facade). No
+  // composition lands there, and the data there (wall, the windows' reveals) disagree with
+  // the window: it is dropped, and the true windows stay.
+  const Scene scene = generated ("facade", 100000);
+  SymmetrySet seeds = seedsFromTruth (scene);
+  auto& windows = seeds.instance_sets.front ().instances;
+  const auto& truth = scene.truth.instance_sets.front ().instances;
+  const auto centreOf = [&] (const std::vector<int>& indices) {
+    Eigen::Vector3d c = Eigen::Vector3d::Zero ();
+    for (const int p : indices)
+      c += (*scene.cloud)[static_cast<std::size_t> (p)].getVector3fMap ().cast<double> ();
+    return Eigen::Vector3d (c / static_cast<double> (indices.size ()));
+  };
+  const Eigen::Vector3d centre = centreOf (truth.front ().point_indices);
+  // The nearest window beside the reference (the same height, along the wall).
+  double best = std::numeric_limits<double>::max ();
+  Eigen::Vector3d beside = centre;
+  for (std::size_t k = 1; k < truth.size (); ++k) {
+    const Eigen::Vector3d c = centreOf (truth[k].point_indices);
+    if (std::abs (c.z () - centre.z ()) < 0.1 && (c - centre).norm () < best) {
+      best = (c - centre).norm ();
+      beside = c;
+    }
+  }
+  ASSERT_LT (best, 10.0);
+  Eigen::Affine3d wrong = Eigen::Translation3d (0.5 * (centre + beside)) *
+                          Eigen::AngleAxisd (M_PI / 2.0, Eigen::Vector3d::UnitY ()) * Eigen::Translation3d (-centre);
+  pcl_symmetry::Instance extra = windows.front ();
+  extra.id = 1000;
+  extra.transform = wrong.matrix ();
+  extra.feature_indices.clear ();
+  for (const int f : windows.front ().feature_indices) {
+    const Eigen::Vector3d where = wrong * (*scene.cloud)[static_cast<std::size_t> (f)].getVector3fMap ().cast<double> ();
+    int nearest = 0;
+    double nearest_distance = std::numeric_limits<double>::max ();
+    for (std::size_t p = 0; p < scene.cloud->size (); ++p) {
+      const double d = ((*scene.cloud)[p].getVector3fMap ().cast<double> () - where).norm ();
+      if (d < nearest_distance) {
+        nearest_distance = d;
+        nearest = static_cast<int> (p);
+      }
+    }
+    extra.feature_indices.push_back (nearest);
+  }
+  windows.push_back (extra);
+
+  pcl_symmetry::RegionGrowingParameters parameters;
+  const Grown grown = growWithParameters (scene, seeds, parameters);
+  const auto e = score (scene, grown.result);
+  print ("facade and a window turned between two", e, grown);
+  std::cout << "  contradicted " << grown.statistics.contradicted_instances << ", replaced "
+            << grown.statistics.replaced_transforms << std::endl;
+  EXPECT_EQ (grown.statistics.contradicted_instances, 1u);
+  for (const auto& set : grown.result.instance_sets)
+    for (const auto& instance : set.instances)
+      EXPECT_NE (instance.id, 1000);
+  EXPECT_GE (e.instance_recall, 0.9);
+  EXPECT_GE (e.precision, 0.9);
+  EXPECT_EQ (grown.result.validate (scene.cloud->size ()), "");
+}
+
 TEST (SymmetricRegionGrowing, NestedSetIsRemovedAndTheLargerSetGrowsThere)
 {
   // Four box-like bumps in a row, matched as set A on points near their corners; set B pairs

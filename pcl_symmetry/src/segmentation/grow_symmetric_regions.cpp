@@ -294,7 +294,8 @@ growSymmetricRegions (const GrowingInput& input, const SymmetrySet& seeds,
       context.statistics.completed_instances = growing_detail::completeSets (context, growing_detail::regionsOf (context));
     bool grown = ok;
     if (ok && (dropped || parameters.refine_transforms || context.statistics.completed_instances > 0 ||
-               context.statistics.replaced_transforms > 0 || context.statistics.nested_sets > 0))
+               context.statistics.replaced_transforms > 0 || context.statistics.nested_sets > 0 ||
+               context.statistics.contradicted_instances > 0))
       grown = grow (context, progress, 0.5, 0.9);  // a cancelled growing keeps what it has
     // The final regions hold what the first pass could not (completed instances, pieces the
     // refined transforms let grow): refine once more on them; the regions stay as grown.

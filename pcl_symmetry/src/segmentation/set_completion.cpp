@@ -12,7 +12,8 @@
   * (kShareOfMembers, kResidualOfMembers of their medians).
   * A member that itself explains the reference region worse than that (a wrong rotation that
   * neither the seed alignment nor ICP undid) does not block candidates: one that lands on its
-  * points and explains clearly more there (kReplaceShareGain) replaces its transform.
+  * points and explains clearly more there (kReplaceShareGain) replaces its transform; one the
+  * data there contradicts, and nothing replaced, is dropped (kContradictedResidual).
   * Sets of few seeds (a glyph's two keypoints) also try the reference carried onto every free
   * feature, a keypoint no instance took: each reference seed onto it, normal onto normal,
   * turned about it in kTurns steps (and mirrored). A glyph with one keypoint has no edge to
@@ -66,6 +67,19 @@ constexpr float kFeatureScaleRatio = 1.5f;
 /** A member's transform is replaced only by a candidate that explains at least this much more
   * of the reference region (inlier share), with no larger residual. */
 constexpr double kReplaceShareGain = 0.2;
+/** A member that explains the reference region worse than the set's members (see above) and
+  * that no composition replaced is dropped when the data lies under at least kMinCovered of
+  * the region mapped by it but far from it: a capped residual above kContradictedResidual
+  * times the members' median and, as a root mean square, above kContradictedDistance
+  * distance tolerances (noise-free data leave tiny residuals whose ratios mean nothing). Not
+  * a hole but other geometry: on the 1M-point facade (seed 1), a copy turned by 90 degrees on
+  * the wall between two top-floor windows, 15 times the median and 0.71 tolerances (inlier
+  * share 0.41 against 0.96); a window turned and put between two (test) 10 times and 0.48
+  * tolerances; the true members above 5 times their set's median in the tests, at most 0.19
+  * tolerances (a window of the detector test's facade, 5.6 times) and 0.08 (a relief glyph,
+  * 66 times). An occluded member finds little data there and stays. */
+constexpr double kContradictedResidual = 5.0;
+constexpr double kContradictedDistance = 0.25;
 /** Holes (occlusion shadows) aside, but a candidate must find data under this share of the
   * reference region. */
 constexpr double kMinCovered = 0.5;
@@ -191,12 +205,13 @@ completeSets (Context& context, const std::vector<std::vector<int>>& region)
     for (const int p : ref_region)
       region_radius = std::max (region_radius, (points[static_cast<std::size_t> (p)] - region_centre).norm ());
     std::vector<Eigen::Vector3f> anchors;
-    std::vector<double> shares, residuals;
+    std::vector<double> covered, shares, residuals;
     for (const int m : members) {
       const GrowInstance& member = context.instances[static_cast<std::size_t> (m)];
       anchors.push_back (member.from_urshape * centre);
       const Eigen::Affine3f map = context.relative (reference, m);
       const DataFit fit = fitToData (context, source, all, tree, map);
+      covered.push_back (fit.covered);
       shares.push_back (fit.share);
       residuals.push_back (fit.residual);
     }
@@ -433,6 +448,30 @@ completeSets (Context& context, const std::vector<std::vector<int>>& region)
       context.sets[s].members.push_back (static_cast<int> (context.instances.size ()));
       context.instances.push_back (std::move (instance));
       ++added;
+    }
+
+    // A bad member no composition replaced, where data lies under the reference region but
+    // disagrees with it, is no instance: dropped, its points free for the second pass.
+    std::vector<int> contradicted;
+    const double far = kContradictedDistance * kContradictedDistance * context.tolerances.distance * context.tolerances.distance;
+    for (std::size_t i = 0; i < members.size (); ++i)
+      if (replaceable[i] >= 0 && covered[i] >= kMinCovered &&
+          residuals[i] > std::max (kContradictedResidual * median (residuals), far))
+        contradicted.push_back (replaceable[i]);
+    if (!contradicted.empty ()) {
+      std::vector<int>& kept = context.sets[s].members;
+      kept.erase (std::remove_if (kept.begin (), kept.end (),
+                                  [&] (int m) {
+                                    return std::find (contradicted.begin (), contradicted.end (), m) != contradicted.end ();
+                                  }),
+                  kept.end ());
+      if (kept.size () < 2)
+        kept.clear ();
+      for (std::size_t k = 0; k < context.instances.size (); ++k)
+        if (context.instances[k].set == static_cast<int> (s) &&
+            std::find (kept.begin (), kept.end (), static_cast<int> (k)) == kept.end ())
+          context.instances[k].active = false;
+      context.statistics.contradicted_instances += contradicted.size ();
     }
   }
   return added;

@@ -193,6 +193,9 @@ struct PCL_SYMMETRY_EXPORT GrowingStatistics
   /** Instances whose transform the set completion replaced: a composition of the set's
     * transforms explained their place as well as the members do, theirs clearly worse. */
   std::size_t replaced_transforms = 0;
+  /** Instances the set completion dropped: where their transform puts the reference region,
+    * data lies that disagrees with it, and no composition replaced the transform. */
+  std::size_t contradicted_instances = 0;
   /** Sets removed as a larger set's symmetry seen again (remove_nested_sets). */
   std::size_t nested_sets = 0;
 };
