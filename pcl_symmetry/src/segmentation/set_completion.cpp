@@ -131,6 +131,35 @@ motionsOnto (const Eigen::Vector3f& from, const Eigen::Vector3f& from_normal, co
   return motions;
 }
 
+/** Drops from set \a s the members still \a replaceable (by member index, the instance or -1)
+  * whose reference region, mapped by their transform, lies on data (\a covered) but far from
+  * it (\a residuals): see kContradictedResidual. Their points are free for the second pass. */
+void
+dropContradicted (Context& context, std::size_t s, const std::vector<int>& replaceable,
+                  const std::vector<double>& covered, const std::vector<double>& residuals)
+{
+  const double tolerance = context.tolerances.distance;
+  const double far = kContradictedDistance * kContradictedDistance * tolerance * tolerance;
+  const double bound = std::max (kContradictedResidual * median (residuals), far);
+  std::vector<int> contradicted;
+  for (std::size_t i = 0; i < replaceable.size (); ++i)
+    if (replaceable[i] >= 0 && covered[i] >= kMinCovered && residuals[i] > bound)
+      contradicted.push_back (replaceable[i]);
+  if (contradicted.empty ())
+    return;
+  std::vector<int>& kept = context.sets[s].members;
+  const std::vector<int> before = kept;
+  kept.erase (std::remove_if (kept.begin (), kept.end (),
+                              [&] (int m) { return std::find (contradicted.begin (), contradicted.end (), m) != contradicted.end (); }),
+              kept.end ());
+  if (kept.size () < 2)
+    kept.clear ();  // a set of one instance is no set
+  for (const int m : before)
+    if (std::find (kept.begin (), kept.end (), m) == kept.end ())
+      context.instances[static_cast<std::size_t> (m)].active = false;
+  context.statistics.contradicted_instances += contradicted.size ();
+}
+
 } // namespace
 
 std::size_t
@@ -324,8 +353,10 @@ completeSets (Context& context, const std::vector<std::vector<int>>& region)
         }
       }
     }
-    if (candidates.empty ())
+    if (candidates.empty ()) {
+      dropContradicted (context, s, replaceable, covered, residuals);
       continue;
+    }
 
 #pragma omp parallel for schedule(dynamic, 16) num_threads (context.threads)
     for (long k = 0; k < static_cast<long> (candidates.size ()); ++k) {
@@ -450,29 +481,7 @@ completeSets (Context& context, const std::vector<std::vector<int>>& region)
       ++added;
     }
 
-    // A bad member no composition replaced, where data lies under the reference region but
-    // disagrees with it, is no instance: dropped, its points free for the second pass.
-    std::vector<int> contradicted;
-    const double far = kContradictedDistance * kContradictedDistance * context.tolerances.distance * context.tolerances.distance;
-    for (std::size_t i = 0; i < members.size (); ++i)
-      if (replaceable[i] >= 0 && covered[i] >= kMinCovered &&
-          residuals[i] > std::max (kContradictedResidual * median (residuals), far))
-        contradicted.push_back (replaceable[i]);
-    if (!contradicted.empty ()) {
-      std::vector<int>& kept = context.sets[s].members;
-      kept.erase (std::remove_if (kept.begin (), kept.end (),
-                                  [&] (int m) {
-                                    return std::find (contradicted.begin (), contradicted.end (), m) != contradicted.end ();
-                                  }),
-                  kept.end ());
-      if (kept.size () < 2)
-        kept.clear ();
-      for (std::size_t k = 0; k < context.instances.size (); ++k)
-        if (context.instances[k].set == static_cast<int> (s) &&
-            std::find (kept.begin (), kept.end (), static_cast<int> (k)) == kept.end ())
-          context.instances[k].active = false;
-      context.statistics.contradicted_instances += contradicted.size ();
-    }
+    dropContradicted (context, s, replaceable, covered, residuals);
   }
   return added;
 }

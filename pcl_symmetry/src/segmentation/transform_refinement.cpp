@@ -280,7 +280,7 @@ solvePoseGraphs (Context& context, const std::vector<std::vector<int>>& region, 
       pair.centre = information.centre;
       pair.correction = motionTwist (correction.cast<double> (), information.centre);
       pair.information = information.hessian;
-      // A correction that moves the region by more than the tolerance would mean ICP slid onto
+      // A correction that moves the region by more than twice the tolerance would mean ICP slid onto
       // other geometry: the displacement of the centre plus the rotation's sweep over the
       // region's radius, so that it does not depend on where the origin is.
       const double sweep = pair.correction.tail<3> ().norm () +
