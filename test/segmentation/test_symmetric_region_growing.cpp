@@ -154,6 +154,22 @@ printMissed (const Scene& scene, const SymmetrySet& result)
     }
 }
 
+/** The index of \a scene's point nearest to \a where (brute force: test clouds are small). */
+int
+nearestPoint (const Scene& scene, const Eigen::Vector3d& where)
+{
+  int best = -1;
+  double best_distance = std::numeric_limits<double>::max ();
+  for (std::size_t p = 0; p < scene.cloud->size (); ++p) {
+    const double d = ((*scene.cloud)[p].getVector3fMap ().cast<double> () - where).norm ();
+    if (d < best_distance) {
+      best_distance = d;
+      best = static_cast<int> (p);
+    }
+  }
+  return best;
+}
+
 } // namespace
 
 TEST (SymmetricRegionGrowing, FacadeFromTrueTransformsPointWise)
@@ -971,19 +987,9 @@ TEST (SymmetricRegionGrowing, SetCompletionDropsAnInstanceTheDataContradict)
   extra.id = 1000;
   extra.transform = wrong.matrix ();
   extra.feature_indices.clear ();
-  for (const int f : windows.front ().feature_indices) {
-    const Eigen::Vector3d where = wrong * (*scene.cloud)[static_cast<std::size_t> (f)].getVector3fMap ().cast<double> ();
-    int nearest = 0;
-    double nearest_distance = std::numeric_limits<double>::max ();
-    for (std::size_t p = 0; p < scene.cloud->size (); ++p) {
-      const double d = ((*scene.cloud)[p].getVector3fMap ().cast<double> () - where).norm ();
-      if (d < nearest_distance) {
-        nearest_distance = d;
-        nearest = static_cast<int> (p);
-      }
-    }
-    extra.feature_indices.push_back (nearest);
-  }
+  for (const int f : windows.front ().feature_indices)
+    extra.feature_indices.push_back (
+        nearestPoint (scene, wrong * (*scene.cloud)[static_cast<std::size_t> (f)].getVector3fMap ().cast<double> ()));
   windows.push_back (extra);
 
   pcl_symmetry::RegionGrowingParameters parameters;
@@ -1030,16 +1036,7 @@ TEST (SymmetricRegionGrowing, NestedSetIsRemovedAndTheLargerSetGrowsThere)
       for (const Eigen::Vector2d& f : features) {
         const Eigen::Vector3d p = placements[c].topLeftCorner<3, 3> () * piece.point (f.x (), f.y ()) +
                                   placements[c].topRightCorner<3, 1> ();
-        int best = -1;
-        double best_distance = std::numeric_limits<double>::max ();
-        for (std::size_t i = 0; i < scene.cloud->size (); ++i) {
-          const double d = ((*scene.cloud)[i].getVector3fMap ().cast<double> () - p).norm ();
-          if (d < best_distance) {
-            best_distance = d;
-            best = static_cast<int> (i);
-          }
-        }
-        instance.feature_indices.push_back (best);
+        instance.feature_indices.push_back (nearestPoint (scene, p));
       }
       set.instances.push_back (instance);
     }

@@ -99,7 +99,6 @@ alignRegion (const Context& context, const std::vector<int>& source, const std::
     if (information) {
       information->hessian = ata;
       information->centre = centre;
-      information->pairs = used;
     }
     const double damping = 1e-3 * ata.trace () / 6.0 + 1e-12;
     ata.diagonal ().array () += damping;

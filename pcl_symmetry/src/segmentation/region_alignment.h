@@ -22,13 +22,12 @@ std::vector<int>
 neighbourhood (const Context& context, const std::vector<int>& seeds, float radius);
 
 /** What alignRegion () saw at its last step: the information of its pairs (A^T A of the
-  * point-to-plane residuals, 6 x 6, for a twist about \a centre: rotation first), the centre
-  * (the centroid of the source as mapped on entry, metres) and the number of pairs. */
+  * point-to-plane residuals, 6 x 6, for a twist about \a centre: rotation first) and the
+  * centre (the centroid of the source as mapped on entry, metres). */
 struct AlignmentInformation
 {
   Eigen::Matrix<double, 6, 6> hessian = Eigen::Matrix<double, 6, 6>::Zero ();
   Eigen::Vector3d centre = Eigen::Vector3d::Zero ();
-  std::size_t pairs = 0;
 };
 
 /** \brief Point-to-plane ICP of \a source (indices into context.points, mapped by \a map) onto
